@@ -129,8 +129,8 @@ def test_unknown_force_element_kind(tmp_path):
         tmp_path,
         _vehicle(**{"force_elements[0].kind": "sprung"}),
         "force_elements[0]: unknown kind 'sprung'",
-        "'spring', 'damper', 'spring_damper', 'bushing_in_series_with_damper', 'tire_contact', 'joint_spring' "
-        "are known",
+        "'spring', 'damper', 'spring_damper', 'bushing_in_series_with_damper', 'tire_contact', 'joint_spring', "
+        "'applied_load' are known",
     )
 
 
@@ -363,6 +363,37 @@ def test_parameter_group_naming_an_unknown_element(tmp_path):
     )
 
 
+def test_applied_load_on_an_unknown_body(tmp_path):
+    data = _vehicle()
+    load = {
+        "name": "push",
+        "kind": "applied_load",
+        "body": "chassis",
+        "point": "[0, 0, 0.6] m",
+        "force": "[1, 0, 0] kN",
+    }
+    data["force_elements"].append(load)
+    _vehicle_error(tmp_path, data, "force_elements[2].body: force element 'push': body 'chassis' does not exist")
+
+
+def test_variant_removing_an_unknown_element(tmp_path):
+    data = _vehicle(variants=[{"name": "soft", "remove": ["suspension", "shock"]}])
+    _vehicle_error(tmp_path, data, "variants[0].remove[1]: variant 'soft': force element 'shock' does not exist")
+
+
+def test_joint_coordinate_channel_on_a_coordinate_the_joint_lacks(tmp_path):
+    data = _vehicle()
+    data["channels"].append(
+        {"name": "body_yaw", "kind": "joint_coordinate", "joint": "sprung_bounce", "coordinate": "yaw", "unit": "rad"}
+    )
+    _vehicle_error(
+        tmp_path,
+        data,
+        "channels[3].coordinate: channel 'body_yaw': joint 'sprung_bounce' (prismatic) has no coordinate 'yaw'; "
+        "choose one of ['axis']",
+    )
+
+
 # --- studies ---------------------------------------------------------------------------------------------
 
 
@@ -379,6 +410,17 @@ def test_study_with_an_unknown_channel(tmp_path):
         _study(channels=["suspension_deflection", "body_acceleration"]),
         "channels[1]: 'body_acceleration' is not a channel of",
         "vehicle.yaml",
+    )
+
+
+def test_study_monitoring_a_channel_of_an_element_its_variant_removes(tmp_path):
+    vehicle = _vehicle(variants=[{"name": "no_spring", "remove": ["suspension"]}])
+    _study_error(
+        tmp_path,
+        _study(variant="no_spring"),
+        "study.yaml: variant: variant 'no_spring' removes force element 'suspension', which channel "
+        "'suspension_deflection' of this study needs",
+        vehicle=vehicle,
     )
 
 

@@ -96,8 +96,9 @@ class FadedProfile:
 
 
 def road_of(excitation):
-    """The road model of a study's excitation: obstacles, a faded random profile, or none (flat, free decay)."""
-    if excitation is None or excitation.kind == "initial_offset":
+    """The road model of a study's excitation: obstacles, a faded random profile, or none (flat: free decay, static
+    load)."""
+    if excitation is None or excitation.kind in ("initial_offset", "static_load"):
         return None
     if excitation.kind == "obstacle_track":
         return TrackRoad.from_track(excitation)

@@ -119,12 +119,14 @@ def wheelbase(vehicle: Vehicle) -> float:
 
 
 def _duration_and_windows(loaded: LoadedStudy, speed: float | None) -> tuple[float, tuple[Window, ...]]:
-    """Run length [s] and extreme-value windows: one per obstacle, the random track after its fade-in, or the
-    whole free oscillation."""
+    """Run length [s] and extreme-value windows: one per obstacle, the random track after its fade-in, the
+    whole free oscillation, or the load factors 0-1 of a static load (its "time")."""
     excitation = loaded.study.excitation
     if excitation is None:  # critical damping: every mode oscillates freely
         duration = loaded.study.critical_damping.duration
         return duration, (Window("free_oscillation", 0.0, duration),)
+    if excitation.kind == "static_load":
+        return 1.0, (Window("load", 0.0, 1.0),)
     if excitation.kind == "initial_offset":
         return excitation.duration, (Window("free_oscillation", 0.0, excitation.duration),)
     if excitation.kind == "random_track":

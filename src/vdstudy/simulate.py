@@ -21,6 +21,7 @@ from vdstudy.plan import Case, StudyPlan
 from vdstudy.schema.loader import LoadedStudy, initial_offsets
 from vdstudy.schema.study import Solver
 from vdstudy.schema.vehicle import Vehicle
+from vdstudy.static_load import static_load_run
 
 
 def scaled_vehicle(vehicle: Vehicle, scales: dict[str, float]) -> Vehicle:
@@ -104,22 +105,36 @@ def integrate(
     return times, trajectory.vector_values(times), statistics
 
 
+def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):
+    """(times, states, static q, how the equilibrium was solved, statistics) of the run from static equilibrium."""
+    equilibrium = solve_static_equilibrium(system)
+    x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, plan.initial_offsets(case)))
+    times, states, statistics = integrate(system, x0, duration, plan.loaded.study.solver, case.accuracy)
+    statics = {
+        "method": "solved (scipy root, hybr)",
+        "residual": equilibrium.residual,
+        "evaluations": equilibrium.iterations,
+    }
+    return times, states, equilibrium.q, statics, statistics
+
+
 def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
-    """Simulate `case`: static equilibrium, then the drive over the track. Returns (histories, record)."""
+    """Simulate `case`: static equilibrium, then the drive over the track, or the load steps of a static load
+    (`vdstudy.static_load`; the load factor in place of time). Returns (histories, record)."""
     wall0, cpu0 = time.perf_counter(), time.process_time()
     study = plan.loaded.study
     vehicle = scaled_vehicle(plan.loaded.vehicle_for(case.variant), case.scales)
     duration, windows = plan.timing(case)
     speed = plan.speed(case)
     system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics)
-    equilibrium = solve_static_equilibrium(system)
-    solver = study.solver
-    x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, plan.initial_offsets(case)))
     sim0 = time.perf_counter()
-    times, states, statistics = integrate(system, x0, duration, solver, case.accuracy)
+    if study.excitation is not None and study.excitation.kind == "static_load":
+        times, states, q_static, statics, statistics = static_load_run(system, study.excitation.steps)
+    else:
+        times, states, q_static, statics, statistics = _drive(plan, case, system, duration)
     simulation_wall = time.perf_counter() - sim0
     check_finite(times, states, state_names(system), "state")
-    values = channel_values(system, plan.loaded.channels, times, states, equilibrium.q)
+    values = channel_values(system, plan.loaded.channels, times, states, q_static)
     check_finite(times, np.array(list(values.values())), list(values), "channel")
     lift_off = tire_lift_off(system, times, states)
     histories = pd.DataFrame({"time_s": times, **values})
@@ -135,11 +150,7 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
         "solver": {**study.solver.model_dump(), "accuracy": case.accuracy},
         "kinematics": case.kinematics,
         "tire_lift_off": lift_off,
-        "static_equilibrium": {
-            "method": "solved (scipy root, hybr)",
-            "residual": equilibrium.residual,
-            "evaluations": equilibrium.iterations,
-        },
+        "static_equilibrium": statics,
         "statistics": {
             **statistics,
             "simulation_wall_s": simulation_wall,

@@ -17,7 +17,8 @@ import numpy as np
 import pandas as pd
 
 from vdstudy.analysis.modal import state_matrix
-from vdstudy.model.kinematics import KINEMATICS, PointPair
+from vdstudy.model.channels import channel_measure
+from vdstudy.model.kinematics import KINEMATICS
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan, critical_damping_name
@@ -95,7 +96,7 @@ def _channel_row(system: VehicleSystem, channel) -> np.ndarray:
     """q-row of a monitored channel: how the joint coordinates move it (linearized at the design)."""
     if isinstance(channel, ElementChannel):
         return system.forces.kinematics.q_rows[system.forces.names.index(channel.element)]
-    kinematics = KINEMATICS["linearized"]([PointPair(channel.a, channel.b, channel.direction)], system.plant_model)
+    kinematics = KINEMATICS["linearized"]([channel_measure(system.plant_model, channel)], system.plant_model)
     return kinematics.q_rows[0]
 
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from vdstudy.model.kinematics import KINEMATICS, PointPair
+from vdstudy.model.kinematics import KINEMATICS, JointCoordinate, PointPair
+from vdstudy.model.plant import PlantModel
 from vdstudy.model.system import VehicleSystem
-from vdstudy.schema.vehicle import ElementChannel, channel_dimension
+from vdstudy.schema.vehicle import ElementChannel, JointCoordinateChannel, channel_dimension
 from vdstudy.units import unit_scale
 
 
@@ -19,7 +20,7 @@ def channel_values(
     s, sd, element_force = forces.evaluate(times, states)
     s_static, _, _ = forces.evaluate(np.zeros(1), system.rest_state(q_static)[:, None])
     index = {name: i for i, name in enumerate(forces.names)}
-    displacements = _relative_displacements(system, names, q, q_static)
+    displacements = _measured_channels(system, names, q, q_static)
     out = {}
     for name in names:
         channel = vehicle.channel(name)
@@ -36,18 +37,26 @@ def channel_values(
     return out
 
 
-def _relative_displacements(system: VehicleSystem, names, q: np.ndarray, q_static: np.ndarray) -> dict[str, np.ndarray]:
-    """Relative-displacement channels [m] from static equilibrium, with the system's kinematics."""
+def _measured_channels(system: VehicleSystem, names, q: np.ndarray, q_static: np.ndarray) -> dict[str, np.ndarray]:
+    """Relative-displacement [m] and joint-coordinate [m, rad] channels from static equilibrium, with the system's
+    kinematics."""
     channels = [system.vehicle.channel(n) for n in names]
     channels = [c for c in channels if not isinstance(c, ElementChannel)]
     if not channels:
         return {}
-    measures = [PointPair(c.a, c.b, c.direction) for c in channels]
+    measures = [channel_measure(system.plant_model, c) for c in channels]
     kinematics = KINEMATICS[system.kinematics](measures, system.plant_model)
     states = np.vstack([np.column_stack([q_static, q]), np.zeros((system.nq, q.shape[1] + 1))])
     values, _ = kinematics.evaluate(states)
     values = values[: len(channels)]
     return {c.name: values[k, 1:] - values[k, 0] for k, c in enumerate(channels)}
+
+
+def channel_measure(model: PlantModel, channel) -> PointPair | JointCoordinate:
+    """What a relative_displacement or joint_coordinate channel measures."""
+    if isinstance(channel, JointCoordinateChannel):
+        return JointCoordinate(*model.coordinate_index[(channel.joint, channel.coordinate)])
+    return PointPair(channel.a, channel.b, channel.direction)
 
 
 def tire_lift_off(system: VehicleSystem, times: np.ndarray, states: np.ndarray) -> dict[str, dict]:

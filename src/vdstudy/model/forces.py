@@ -5,6 +5,9 @@ rate ṡ_i. Its force T_i = stiffness_i(s_i) + damping_i(ṡ_i) is conjugate to 
 the plant is Q = −R_vᵀ T. Tire elements carry T_i = max(0, T_i) while compressed and 0 otherwise (lift-off,
 never tensile); their argument includes the road height under the contact point (moving road).
 
+An applied load has no argument: its force T_i is the load factor λ (1 unless a static-load case steps it)
+and its velocity row maps the load to generalized forces (see `vdstudy.model.kinematics.LoadMeasure`).
+
 A bushing in series with a damper has a first-order internal state z (the damper's own deflection): its force
 is T = bushing(s − z) and ż = damping⁻¹(T). The internal states follow the plant state in the diagram's
 continuous state, so the full state is x = [q; v; z].
@@ -19,7 +22,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vdstudy.characteristics import LawBank
 from vdstudy.excitation import LEFT, RIGHT, TRACK_SHIFT, TrackRoad
-from vdstudy.schema.vehicle import BushingInSeriesWithDamper, TireContact, Vehicle
+from vdstudy.schema.vehicle import AppliedLoad, BushingInSeriesWithDamper, TireContact, Vehicle
 
 
 class ElementForces:
@@ -53,6 +56,10 @@ class ElementForces:
         self._bushing_at_rest = np.array([np.interp(0.0, f, x) for x, f in (e.bushing.as_table() for e in in_series)])
         tires = [i for i, e in enumerate(vehicle.force_elements) if isinstance(e, TireContact)]
         self.tire_index = np.array(tires, dtype=int)
+        self.load_index = np.array(
+            [i for i, e in enumerate(vehicle.force_elements) if isinstance(e, AppliedLoad)], dtype=int
+        )
+        self._load_factor = 1.0
         self._tire_rate_index = self.tire_index + n
         self.road = road
         self.speed = speed
@@ -66,6 +73,16 @@ class ElementForces:
         else:
             self._busy = [] if road is None else [-np.inf, np.inf]
         self._last_key = None
+
+    @property
+    def load_factor(self) -> float:
+        """λ, the factor on every applied load (1: the file's loads)."""
+        return self._load_factor
+
+    @load_factor.setter
+    def load_factor(self, factor: float) -> None:
+        self._load_factor = factor
+        self._last_key = None  # the remembered forces were for the old factor
 
     def road_under_tires(self, t: float | np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
         """Road height [m] and its time rate [m/s] under every tire at time(s) t [s]: shape (tires, ...).
@@ -100,6 +117,8 @@ class ElementForces:
             force[i] = np.maximum(force[i], 0.0) * (arguments[i] > 0.0)
         if self.internal_size:
             force[self.series_index] = self._bushings(arguments[self.series_index] - internal)
+        if self.load_index.size:
+            force[self.load_index] = self._load_factor
         return force
 
     def _split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -8,8 +8,9 @@ Two formulations, chosen per study (`kinematics:`):
   body), deflections from the actual geometry. Several times slower per evaluation.
 
 A measured quantity is one of: the distance change of two points along a fixed world direction or along the
-line between them (`PointPair`), the compression of a point-contact tire (`TireCompression`), or a joint
-coordinate (`JointCoordinate`). All are zero (tires: the design compression) in the design configuration.
+line between them (`PointPair`), the compression of a point-contact tire (`TireCompression`), a joint
+coordinate (`JointCoordinate`), or a constant applied load (`LoadMeasure`: no argument, its row maps the load to
+generalized forces). All are zero (tires: the design compression) in the design configuration.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from vdstudy.model.plant import PlantModel
-from vdstudy.schema.vehicle import WORLD, Attachment, JointSpring, TireContact, Vehicle
+from vdstudy.schema.vehicle import WORLD, AppliedLoad, Attachment, JointSpring, TireContact, Vehicle
 
 UP = np.array([0.0, 0.0, 1.0])
 
@@ -50,7 +51,20 @@ class JointCoordinate:
     v_index: int
 
 
-Measure = PointPair | TireCompression | JointCoordinate
+@dataclass(frozen=True)
+class LoadMeasure:
+    """A constant force [N] at a point and moment [N m] on its body, vehicle frame.
+
+    Its argument is 0 and its velocity row −(forceᵀ J_v + momentᵀ J_ω), minus the load's power per unit velocity:
+    with the element force T = the load factor, Q = −R_vᵀ T is the load's generalized force.
+    """
+
+    point: Attachment
+    force: tuple[float, float, float]
+    moment: tuple[float, float, float]
+
+
+Measure = PointPair | TireCompression | JointCoordinate | LoadMeasure
 
 
 def element_measures(vehicle: Vehicle, model: PlantModel) -> list[Measure]:
@@ -63,6 +77,8 @@ def element_measures(vehicle: Vehicle, model: PlantModel) -> list[Measure]:
             )
         elif isinstance(e, JointSpring):
             measures.append(JointCoordinate(*model.coordinate_index[(e.joint, e.coordinate)]))
+        elif isinstance(e, AppliedLoad):
+            measures.append(LoadMeasure(Attachment.model_construct(body=e.body, point=e.point), e.force, e.moment))
         else:
             measures.append(PointPair(e.a, e.b, e.direction))
     return measures
@@ -99,6 +115,14 @@ class _PointKinematics:
             )
             jacobians[index] = jacobian.reshape(len(index), 3, self._nv)
         return positions, jacobians
+
+    def angular_jacobian(self, q: np.ndarray, body: str) -> np.ndarray:
+        """Jacobian of the body's angular velocity with respect to v (3 × nv) at q."""
+        plant, world = self._model.plant, self._model.plant.world_frame()
+        plant.SetPositions(self._context, q)
+        return plant.CalcJacobianAngularVelocity(
+            self._context, JacobianWrtVariable.kV, self._model.frame(body), world, world
+        )
 
     def velocity_to_qdot(self, q: np.ndarray) -> np.ndarray:
         """N(q) with q̇ = N(q) v (nq × nv); the identity except for spherical joints away from zero."""
@@ -137,6 +161,11 @@ class ExactKinematics:
         self._coordinates = [
             (k, m.q_index, m.v_index) for k, m in enumerate(measures) if isinstance(m, JointCoordinate)
         ]
+        self._loads = [
+            (k, add(m.point), m.point.body, np.asarray(m.force), np.asarray(m.moment))
+            for k, m in enumerate(measures)
+            if isinstance(m, LoadMeasure)
+        ]
         self._points = _PointKinematics(model, points)
         self._nq, self._nv = nq, nv
         self._coordinate_rates_need_map = bool(self._coordinates) and not model.plant.IsVelocityEqualToQDot()
@@ -160,6 +189,8 @@ class ExactKinematics:
         for k, ic, free_radius in self._tires:
             s[k] = free_radius - positions[2, ic]
             rows[k] = -jacobians[ic, 2]
+        for k, ip, body, force, moment in self._loads if velocity_rows else ():  # no argument: zero q rows
+            rows[k] = -(force @ jacobians[ip] + moment @ self._points.angular_jacobian(q, body))
         if self._coordinates and velocity_rows and self._coordinate_rates_need_map:
             velocity_to_qdot = self._points.velocity_to_qdot(q)
             for k, iq, _ in self._coordinates:

@@ -14,6 +14,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import (
     BallRpyJoint,
     FixedOffsetFrame,
+    PlanarJoint,
     PrismaticJoint,
     RevoluteJoint,
     RotationalInertia,
@@ -25,6 +26,8 @@ from vdstudy.schema.vehicle import WORLD, Vehicle
 
 # Axis of each coordinate of a vertical_motion joint, vehicle frame.
 _AXES = {"bounce": (0.0, 0.0, 1.0), "roll": (1.0, 0.0, 0.0), "pitch": (0.0, 1.0, 0.0)}
+# The coordinates of Drake joints with several, in their order in q and v.
+_MULTIPLE = {"rpy": ("roll", "pitch", "yaw"), "planar": ("longitudinal", "lateral", "yaw")}
 
 
 @dataclass
@@ -73,6 +76,8 @@ def build_plant(vehicle: Vehicle) -> PlantModel:
             joints_created.append((joint.name, "axis", RevoluteJoint(joint.name, parent, child, joint.axis)))
         elif joint.kind == "spherical":
             joints_created.append((joint.name, "rpy", BallRpyJoint(joint.name, parent, child)))
+        elif joint.kind == "planar":
+            joints_created.append((joint.name, "planar", PlanarJoint(joint.name, parent, child)))
         elif joint.kind == "weld":
             plant.AddJoint(WeldJoint(joint.name, parent, child, RigidTransform()))
         elif joint.kind == "vertical_motion":
@@ -88,8 +93,8 @@ def build_plant(vehicle: Vehicle) -> PlantModel:
     plant.Finalize()
     coordinate_index = {}
     for name, coordinate, drake_joint in joints_created:
-        if coordinate == "rpy":
-            for k, c in enumerate(("roll", "pitch", "yaw")):
+        if coordinate in _MULTIPLE:
+            for k, c in enumerate(_MULTIPLE[coordinate]):
                 coordinate_index[(name, c)] = (
                     drake_joint.position_start() + k,
                     drake_joint.velocity_start() + k,

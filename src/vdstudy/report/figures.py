@@ -17,6 +17,7 @@ QUANTITY = {
     "element_velocity": "velocity",
     "element_force": "force",
     "relative_displacement": "displacement",
+    "joint_coordinate": "coordinate",
 }
 
 

@@ -11,7 +11,7 @@ import yaml
 from pydantic import ValidationError
 
 from vdstudy.schema.study import Study
-from vdstudy.schema.vehicle import Vehicle, channel_dimension
+from vdstudy.schema.vehicle import Vehicle, channel_dimension, is_rotation, joint_coordinates
 from vdstudy.units import UnitError, to_si, unit_scale
 
 BASE_VARIANT = "base"  # in a variants study: the vehicle file as it is
@@ -65,8 +65,9 @@ _SECTIONS = {
     "force element": "force_elements",
     "channel": "channels",
     "parameter group": "parameter_groups",
+    "variant": "variants",
 }
-_NAMED = re.compile(r"^(?P<what>body|joint|force element|channel|parameter group) '(?P<name>[^']*)'")
+_NAMED = re.compile(r"^(?P<what>body|joint|force element|channel|parameter group|variant) '(?P<name>[^']*)'")
 _TWICE = re.compile(r"^(?P<section>[a-z_]+): the name '(?P<name>[^']*)' is used twice")
 _RESERVED = re.compile(r"^'(?P<name>[^']*)' is reserved and cannot name a body")
 
@@ -208,9 +209,12 @@ _GEOMETRY_KEYS = ("name", "a", "b", "direction", "body", "wheel_center", "source
 
 
 def _validate_variant(path: Path, data: dict, vehicle: Vehicle, variant) -> Vehicle:
-    """The vehicle with the variant's element overrides, validated; it keeps the parameter groups that apply."""
+    """The vehicle with the variant's element overrides and removals, validated; it keeps the parameter groups
+    that apply and the channels whose element it keeps."""
     elements = []
     for element in data["force_elements"]:
+        if element["name"] in variant.remove:
+            continue
         override = variant.elements.get(element["name"], {})
         if override.get("kind", element.get("kind")) != element.get("kind"):  # a new kind keeps only the geometry
             element = {k: v for k, v in element.items() if k in _GEOMETRY_KEYS}
@@ -220,6 +224,7 @@ def _validate_variant(path: Path, data: dict, vehicle: Vehicle, variant) -> Vehi
         **data,
         "bodies": bodies,
         "force_elements": elements,
+        "channels": [c for c in data.get("channels", []) if c.get("element") not in variant.remove],
         "variants": [],
         "name": f"{data['name']}:{variant.name}",
     }
@@ -231,7 +236,11 @@ def _validate_variant(path: Path, data: dict, vehicle: Vehicle, variant) -> Vehi
         lines = _messages(exc.errors(), variant_data)
         raise InputError("\n".join(f"{path}: variant {variant.name!r}: {line}" for line in lines)) from None
     laws = {e.name: e for e in candidate.force_elements}
-    groups = [g for g in vehicle.parameter_groups if all(getattr(laws[m.element], m.law, None) for m in g.members)]
+    groups = [
+        g
+        for g in vehicle.parameter_groups
+        if all(m.element in laws and getattr(laws[m.element], m.law, None) for m in g.members)
+    ]
     return candidate.model_copy(update={"parameter_groups": tuple(groups)})
 
 
@@ -371,13 +380,44 @@ def _with_variants(path: Path, loaded: LoadedStudy, names, key: str) -> LoadedSt
     """The study with the vehicle variants it runs loaded (each name a variant of the vehicle file or 'base')."""
     known = {v.name for v in loaded.vehicle.variants} | {BASE_VARIANT}
     for i, name in enumerate(names):
+        where = key if key == "variant" else f"{key}[{i}]"
         if name not in known:
-            where = key if key == "variant" else f"{key}[{i}]"
             raise InputError(
                 f"{path}: {where}: {name!r} is not a variant of {loaded.vehicle_path} (it has {sorted(known)})"
             )
+        check_variant_keeps(path, loaded, name, where, _scaled_groups(loaded.study))
     variants = {name: load_vehicle(loaded.vehicle_path, name) for name in names if name != BASE_VARIANT}
     return replace(loaded, variants={**loaded.variants, **variants})
+
+
+def check_variant_keeps(path: Path, loaded: LoadedStudy, variant: str, key: str, groups=()) -> None:
+    """The monitored channels and the scaled parameter `groups` keep their force elements in `variant`."""
+    if variant == BASE_VARIANT:
+        return
+    removed = set(next(v for v in loaded.vehicle.variants if v.name == variant).remove)
+    members = {g.name: [m.element for m in g.members] for g in loaded.vehicle.parameter_groups}
+    needs = [(f"channel {c!r}", [getattr(loaded.vehicle.channel(c), "element", None)]) for c in loaded.channels]
+    needs += [(f"parameter group {g!r}", members.get(g, [])) for g in groups]
+    for who, elements in needs:
+        for element in elements:
+            if element in removed:
+                raise InputError(
+                    f"{path}: {key}: variant {variant!r} removes force element {element!r}, which {who} of this "
+                    "study needs (list the channels to monitor under channels:, or scale other groups)"
+                )
+
+
+def _scaled_groups(study) -> list[str]:
+    """The parameter groups a sensitivity, critical-damping or sweep study scales."""
+    groups = []
+    if study.sensitivity is not None:
+        step_study = study.sensitivity.step_study
+        groups += [*study.sensitivity.parameters, *([step_study.parameter] if step_study else [])]
+    if study.critical_damping is not None:
+        groups.append(study.critical_damping.damping_group)
+    if study.sweep is not None:
+        groups += [axis.group for axis in study.sweep.axes if axis.group is not None]
+    return groups
 
 
 def _check_variant_findings(path: Path, loaded: LoadedStudy) -> None:
@@ -407,19 +447,17 @@ def initial_offsets(loaded: LoadedStudy, offsets) -> list[tuple[str, str, float]
 
 
 def _offset_si(joint, item) -> float:
-    rotational = item.coordinate in ("roll", "pitch", "yaw") or joint.kind == "revolute"
-    return to_si(item.offset, "angle" if rotational else "length")
+    return to_si(item.offset, "angle" if is_rotation(joint, item.coordinate) else "length")
 
 
 def _check_offsets(path: Path, loaded: LoadedStudy, offsets, key_prefix: str) -> None:
     joints = {j.name: j for j in loaded.vehicle.joints}
-    coordinates = {"prismatic": {"axis"}, "revolute": {"axis"}, "spherical": {"roll", "pitch", "yaw"}, "weld": set()}
     for i, item in enumerate(offsets):
         key = f"{key_prefix}[{i}]"
         if item.joint not in joints:
             raise InputError(f"{path}: {key}.joint: {item.joint!r} is not a joint of {loaded.vehicle_path}")
         joint = joints[item.joint]
-        allowed = set(joint.dofs) if joint.kind == "vertical_motion" else coordinates[joint.kind]
+        allowed = joint_coordinates(joint)
         if item.coordinate not in allowed:
             raise InputError(
                 f"{path}: {key}.coordinate: joint {item.joint!r} ({joint.kind}) has no coordinate "

@@ -84,6 +84,8 @@ TorsionalDamping = _scalar("torsional_damping")
 Inertia = _scalar("inertia")
 Angle = _scalar("angle")
 Position = _vector("length")
+ForceVector = _vector("force")
+TorqueVector = _vector("torque")
 Direction = Annotated[
     tuple[float, float, float],
     BeforeValidator(_direction),

@@ -61,7 +61,7 @@ class CoordinateOffset(Strict):
     """An initial offset of one joint coordinate from the static equilibrium (length or angle with its unit)."""
 
     joint: str
-    coordinate: Literal["bounce", "roll", "pitch", "yaw", "axis"] = "axis"
+    coordinate: Literal["bounce", "roll", "pitch", "yaw", "axis", "longitudinal", "lateral"] = "axis"
     offset: str = Field(description="e.g. '20 mm' for a translation, '0.5 deg' for a rotation")
 
 
@@ -106,6 +106,17 @@ class RandomTrack(Strict):
         if self.profile_class not in classes:
             raise ValueError(f"profile_class {self.profile_class!r} is not a {self.psd} class; choose one of {classes}")
         return self
+
+
+class StaticLoad(Strict):
+    """The static equilibrium without, then with the vehicle's applied loads scaled by 1/steps, 2/steps, …, 1.
+
+    A case's histories hold one row per load factor λ (column time_s), from λ = 0 (unloaded); channels are
+    relative to the unloaded equilibrium. No time integration, no speed.
+    """
+
+    kind: Literal["static_load"]
+    steps: int = Field(default=10, ge=1, description="load steps to full load, each solve warm-started")
 
 
 class Solver(Strict):
@@ -296,7 +307,7 @@ class Study(Strict):
     vehicle: str = Field(description="vehicle file, relative to the study file")
     variant: str | None = Field(default=None, description="a variant of the vehicle file to run (e.g. a loading)")
     speed: Speed | None = Field(default=None, description="driving speed; required on an obstacle track")
-    excitation: ObstacleTrack | InitialOffset | RandomTrack | None = Field(
+    excitation: ObstacleTrack | InitialOffset | RandomTrack | StaticLoad | None = Field(
         default=None, discriminator="kind", description="required except for critical_damping (its modes start it)"
     )
     channels: tuple[str, ...] = Field(default=(), description="vehicle channels to monitor (default: all)")

@@ -14,11 +14,22 @@ import numpy as np
 from pydantic import Discriminator, Field, model_validator
 
 from vdstudy.schema.characteristics import DamperLaw, SpringLaw, TorsionalDamperLaw, TorsionalSpringLaw
-from vdstudy.schema.quantities import Acceleration, Direction, Inertia, Length, Mass, Position, Strict
+from vdstudy.schema.quantities import (
+    Acceleration,
+    Direction,
+    ForceVector,
+    Inertia,
+    Length,
+    Mass,
+    Position,
+    Strict,
+    TorqueVector,
+)
 from vdstudy.units import UnitError, unit_scale
 
 WORLD = "world"
 CASE_NAME = re.compile(r"[A-Za-z0-9_.+-]+")
+Coordinate = Literal["bounce", "roll", "pitch", "yaw", "axis", "longitudinal", "lateral"]
 
 
 class RotationalInertia(Strict):
@@ -94,8 +105,18 @@ class VerticalMotionJoint(_Joint):
         return self
 
 
+class PlanarJoint(_Joint):
+    """Translation along x and y and yaw about z of the child (Drake's PlanarJoint): a model in plan view.
+
+    Coordinates `longitudinal` and `lateral` [m] along the parent's x and y at `location`, `yaw` [rad] about z.
+    """
+
+    kind: Literal["planar"]
+
+
 Joint = Annotated[
-    PrismaticJoint | RevoluteJoint | SphericalJoint | WeldJoint | VerticalMotionJoint, Discriminator("kind")
+    PrismaticJoint | RevoluteJoint | SphericalJoint | WeldJoint | VerticalMotionJoint | PlanarJoint,
+    Discriminator("kind"),
 ]
 
 
@@ -166,7 +187,7 @@ class JointSpring(Strict):
     kind: Literal["joint_spring"]
     name: str
     joint: str
-    coordinate: Literal["bounce", "roll", "pitch", "yaw", "axis"] = "axis"
+    coordinate: Coordinate = "axis"
     stiffness: TorsionalSpringLaw | SpringLaw
     damping: TorsionalDamperLaw | DamperLaw | None = None
     source: str | None = None
@@ -198,8 +219,31 @@ class BushingInSeriesWithDamper(_TwoPointElement):
         return self
 
 
+class AppliedLoad(Strict):
+    """A constant force [N] at `point` and moment [N m] on `body`, vehicle frame (e.g. the load of a bench test).
+
+    Its generalized force is J_vᵀ force + J_ωᵀ moment (the point's and the body's velocity Jacobians); a
+    `static_load` study applies it in steps, every other study from the start.
+    """
+
+    kind: Literal["applied_load"]
+    name: str
+    body: str
+    point: Position
+    force: ForceVector = (0.0, 0.0, 0.0)
+    moment: TorqueVector = (0.0, 0.0, 0.0)
+    source: str | None = None
+
+    @model_validator(mode="after")
+    def _not_zero(self):
+        if not any(self.force) and not any(self.moment):
+            raise ValueError("an applied load needs a force or a moment (both are zero)")
+        return self
+
+
 ForceElement = Annotated[
-    Spring | Damper | SpringDamper | BushingInSeriesWithDamper | TireContact | JointSpring, Discriminator("kind")
+    Spring | Damper | SpringDamper | BushingInSeriesWithDamper | TireContact | JointSpring | AppliedLoad,
+    Discriminator("kind"),
 ]
 
 
@@ -225,7 +269,18 @@ class RelativeDisplacementChannel(Strict):
     label: str | None = None
 
 
-Channel = Annotated[ElementChannel | RelativeDisplacementChannel, Discriminator("kind")]
+class JointCoordinateChannel(Strict):
+    """A joint coordinate relative to static equilibrium: an angle (rotations) or a length (translations)."""
+
+    kind: Literal["joint_coordinate"]
+    name: str
+    joint: str
+    coordinate: Coordinate = "axis"
+    unit: str
+    label: str | None = None
+
+
+Channel = Annotated[ElementChannel | RelativeDisplacementChannel | JointCoordinateChannel, Discriminator("kind")]
 
 
 class ParameterMember(Strict):
@@ -245,7 +300,8 @@ class VehicleVariant(Strict):
     """A named set of overrides of force elements: each listed element's keys replace the element's own.
 
     The kind may change too (e.g. a damper in series with bushings becomes a plain damper); the attachment
-    points stay unless given. The variant is validated as a whole vehicle when it is loaded.
+    points stay unless given. `remove` leaves force elements out. The variant is validated as a whole vehicle
+    when it is loaded.
     """
 
     name: str
@@ -253,11 +309,12 @@ class VehicleVariant(Strict):
     source: str | None = None
     elements: dict[str, dict[str, Any]] = Field(default_factory=dict)
     bodies: dict[str, dict[str, Any]] = Field(default_factory=dict, description="e.g. a loading: mass, inertia")
+    remove: tuple[str, ...] = Field(default=(), description="force elements the variant leaves out")
 
     @model_validator(mode="after")
     def _not_empty(self):
-        if not self.elements and not self.bodies:
-            raise ValueError("a variant overrides at least one element or body")
+        if not self.elements and not self.bodies and not self.remove:
+            raise ValueError("a variant overrides or removes at least one element or body")
         return self
 
 
@@ -310,15 +367,25 @@ class Vehicle(Strict):
             for attachment in [getattr(e, "a", None), getattr(e, "b", None)]:
                 if attachment is not None and attachment.body not in known:
                     raise ValueError(f"force element {e.name!r}: body {attachment.body!r} does not exist")
-            if isinstance(e, TireContact) and e.body not in body_names:
+            if isinstance(e, TireContact | AppliedLoad) and e.body not in body_names:
                 raise ValueError(f"force element {e.name!r}: body {e.body!r} does not exist")
             if isinstance(e, JointSpring):
                 if e.joint not in joints:
                     raise ValueError(f"force element {e.name!r}: joint {e.joint!r} does not exist")
-                _check_coordinate(e, joints[e.joint])
+                _check_coordinate(f"force element {e.name!r}", e.coordinate, joints[e.joint])
+                _check_spring_law(e, joints[e.joint])
         for c in self.channels:
             if isinstance(c, ElementChannel) and c.element not in elements:
                 raise ValueError(f"channel {c.name!r}: force element {c.element!r} does not exist")
+            if isinstance(c, ElementChannel) and isinstance(elements[c.element], AppliedLoad):
+                raise ValueError(
+                    f"channel {c.name!r}: force element {c.element!r} is an applied_load: it has no deflection, "
+                    "velocity or force to monitor"
+                )
+            if isinstance(c, JointCoordinateChannel):
+                if c.joint not in joints:
+                    raise ValueError(f"channel {c.name!r}: joint {c.joint!r} does not exist")
+                _check_coordinate(f"channel {c.name!r}", c.coordinate, joints[c.joint])
             try:
                 unit_scale(c.unit, channel_dimension(c, self))
             except UnitError as exc:
@@ -341,9 +408,12 @@ class Vehicle(Strict):
                 if not CASE_NAME.fullmatch(name) or name == "base":
                     raise ValueError(f"{what} name {name!r} must be made of letters, digits and _ . + - (not 'base')")
         for v in self.variants:
-            for name in v.elements:
+            for name in [*v.elements, *v.remove]:
                 if name not in elements:
                     raise ValueError(f"variant {v.name!r}: force element {name!r} does not exist")
+            for name in v.remove:
+                if name in v.elements:
+                    raise ValueError(f"variant {v.name!r}: force element {name!r} is both removed and overridden")
             for name in v.bodies:
                 if name not in body_names:
                     raise ValueError(f"variant {v.name!r}: body {name!r} does not exist")
@@ -363,6 +433,9 @@ def channel_dimension(channel, vehicle: Vehicle) -> str:
     """Dimension (a vdstudy.units name) of a channel's values."""
     if isinstance(channel, RelativeDisplacementChannel):
         return "length"
+    if isinstance(channel, JointCoordinateChannel):
+        joint = next(j for j in vehicle.joints if j.name == channel.joint)
+        return "angle" if is_rotation(joint, channel.coordinate) else "length"
     element = vehicle.element(channel.element)
     rotational = isinstance(element, JointSpring) and type(element.stiffness).__name__.startswith("Torsional")
     return {
@@ -381,20 +454,34 @@ def _unique(names: list[str], what: str) -> list[str]:
     return names
 
 
-def _check_coordinate(spring: JointSpring, joint) -> None:
-    allowed = {
-        "prismatic": {"axis"},
-        "revolute": {"axis"},
-        "spherical": {"roll", "pitch", "yaw"},
-        "weld": set(),
-        "vertical_motion": set(getattr(joint, "dofs", ())),
+def joint_coordinates(joint) -> tuple[str, ...]:
+    """The coordinate names of a joint (for joint springs, joint_coordinate channels and initial offsets)."""
+    return {
+        "prismatic": ("axis",),
+        "revolute": ("axis",),
+        "spherical": ("roll", "pitch", "yaw"),
+        "weld": (),
+        "vertical_motion": tuple(getattr(joint, "dofs", ())),
+        "planar": ("longitudinal", "lateral", "yaw"),
     }[joint.kind]
-    if spring.coordinate not in allowed:
+
+
+def is_rotation(joint, coordinate: str) -> bool:
+    """Whether a coordinate of the joint is an angle (else a translation)."""
+    return coordinate in ("roll", "pitch", "yaw") or joint.kind == "revolute"
+
+
+def _check_coordinate(who: str, coordinate: str, joint) -> None:
+    allowed = joint_coordinates(joint)
+    if coordinate not in allowed:
         raise ValueError(
-            f"force element {spring.name!r}: joint {joint.name!r} ({joint.kind}) has no coordinate "
-            f"{spring.coordinate!r}; choose one of {sorted(allowed)}"
+            f"{who}: joint {joint.name!r} ({joint.kind}) has no coordinate {coordinate!r}; choose one of "
+            f"{sorted(allowed)}"
         )
-    rotational = spring.coordinate in ("roll", "pitch", "yaw") or joint.kind == "revolute"
+
+
+def _check_spring_law(spring: JointSpring, joint) -> None:
+    rotational = is_rotation(joint, spring.coordinate)
     law_role = type(spring.stiffness).__name__
     if rotational != law_role.startswith("Torsional"):
         raise ValueError(
