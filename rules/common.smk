@@ -5,6 +5,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from vdstudy.analysis import ANALYSES
+from vdstudy.identification.outputs import IDENTIFICATION_OUTPUTS
 from vdstudy.plan import make_plan
 from vdstudy.schema import InputError
 
@@ -77,4 +78,12 @@ ANALYSIS_NAMES = sorted({Path(f).stem for files in ANALYSES.values() for f in fi
 
 def get_analysis_outputs(wildcards):
     plan = PLANS[wildcards.study]
-    return [f"results/{plan.name}/{f}" for f in ANALYSES[plan.loaded.study.kind]]
+    kind = plan.loaded.study.kind
+    files = IDENTIFICATION_OUTPUTS if kind == "identification" else ANALYSES[kind]
+    return [f"results/{plan.name}/{f}" for f in files]
+
+
+# An identification study has no planned cases, hence no extremes table.
+def get_extremes(wildcards):
+    plan = PLANS[wildcards.study]
+    return [] if plan.loaded.study.kind == "identification" else [f"results/{plan.name}/extremes.csv"]

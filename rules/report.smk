@@ -1,6 +1,6 @@
 rule report:
     input:
-        extremes="results/{study}/extremes.csv",
+        extremes=get_extremes,
         analysis=get_analysis_outputs,
         records=get_case_records,
         histories=get_case_histories,

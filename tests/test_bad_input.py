@@ -524,7 +524,7 @@ def test_sensitivity_parameter_that_is_not_a_group(tmp_path):
         tmp_path,
         _sensitivity(**{"sensitivity.parameters": ["suspension_stiffness", "spring"]}),
         "sensitivity.parameters[1]: 'spring' is not a parameter group of",
-        "['suspension_damping', 'suspension_stiffness']",
+        "['suspension_damping', 'suspension_stiffness', 'tire_stiffness']",
     )
 
 

@@ -51,3 +51,5 @@ parameter_groups:
     members: [{element: suspension, law: stiffness}]
   - name: suspension_damping
     members: [{element: suspension, law: damping}]
+  - name: tire_stiffness
+    members: [{element: tire, law: stiffness}]

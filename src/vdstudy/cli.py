@@ -59,6 +59,18 @@ def _analyse(args) -> int:
     return 0
 
 
+def _identify(args) -> int:
+    from vdstudy.identification.evaluate import EvaluationError
+    from vdstudy.identification.run import identify
+
+    try:
+        identify(Path(args.study), Path(args.results), args.workers)
+    except EvaluationError as exc:  # the fit stops; no result table is written, earlier ones stay untouched
+        print(f"identification of {args.study} failed: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def _report(args) -> int:
     from vdstudy.report.render import render_report
 
@@ -98,6 +110,11 @@ def main(argv: list[str] | None = None) -> int:
     analyse.add_argument("--study", required=True)
     analyse.add_argument("--results", required=True)
     analyse.set_defaults(run=_analyse)
+    identify = commands.add_parser("identify", help="fit an identification study's factors (all its stages)")
+    identify.add_argument("--study", required=True)
+    identify.add_argument("--results", required=True)
+    identify.add_argument("--workers", type=int, default=1, help="simulations run in parallel")
+    identify.set_defaults(run=_identify)
     for name, run, help_text in (
         ("extremes", _extremes, "tabulate the extremes of every complete case"),
         ("report", _report, "render the study's HTML report (and its PDF and summary)"),

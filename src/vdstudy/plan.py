@@ -8,6 +8,7 @@ import json
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
+from vdstudy.identification.targets import read_targets
 from vdstudy.schema import load_study
 from vdstudy.schema.loader import LoadedStudy
 from vdstudy.schema.vehicle import TireContact, Vehicle
@@ -74,9 +75,9 @@ class StudyPlan:
         return study.excitation.offsets if study.excitation.kind == "initial_offset" else ()
 
     @property
-    def main_case(self) -> str:
+    def main_case(self) -> str | None:
         """The case the report's table and figure show (baseline, or a variants study's first variant)."""
-        return self.cases[0].name
+        return self.cases[0].name if self.cases else None
 
     def case(self, name: str) -> Case:
         for case in self.cases:
@@ -101,7 +102,7 @@ class StudyPlan:
 
     def case_input_files(self) -> list[Path]:
         """The files every case's result depends on besides its fingerprint: the vehicle file and its tables."""
-        other = {self.loaded.path, self.loaded.reference_path}
+        other = {self.loaded.path, self.loaded.reference_path, *self.loaded.target_paths()}
         return [path for path in self.loaded.input_files() if path not in other]
 
     def inputs_hash(self, case: Case) -> str:
@@ -152,11 +153,30 @@ def make_plan(path: str | Path) -> StudyPlan:
         main = critical_damping_cases(baseline, study.critical_damping)
     elif study.sweep is not None:
         main = sweep_cases(baseline, loaded)
+    elif study.identification is not None:  # the fit decides its cases: one identify job runs them
+        main = []
     else:
         main = [baseline, *perturbed_cases(baseline, study)]
     cases = main + check_cases(main[:1], study)
-    duration, windows = _duration_and_windows(loaded, cases[0].speed or study.speed)
-    return StudyPlan(loaded=loaded, cases=tuple(cases), duration=duration, windows=windows)
+    duration, windows = _duration_and_windows(loaded, (cases[0].speed if cases else None) or study.speed)
+    plan = StudyPlan(loaded=loaded, cases=tuple(cases), duration=duration, windows=windows)
+    if study.identification is not None:
+        check_targets(plan)
+    return plan
+
+
+def check_targets(plan: StudyPlan) -> None:
+    """Read every identification stage's targets, so that a bad target file fails before any job runs."""
+    for k in range(len(plan.loaded.study.identification.stages)):
+        stage_targets(plan, k)
+
+
+def stage_targets(plan: StudyPlan, k: int):
+    """The targets of identification stage k (a DataFrame), checked against the windows and the channels."""
+    stage = plan.loaded.study.identification.stages[k]
+    vehicle = plan.loaded.vehicle_for(stage.variant)
+    key = f"identification.stages[{k}]"
+    return read_targets(plan.loaded.path, key, stage, vehicle, [w.name for w in plan.windows])
 
 
 def sweep_cases(baseline: Case, loaded: LoadedStudy) -> list[Case]:

@@ -23,18 +23,25 @@ from vdstudy.schema.study import Solver
 from vdstudy.schema.vehicle import Vehicle
 from vdstudy.static_load import static_load_run
 
+SIDE_SEPARATOR = "@"  # in case scales: 'Sha_rear@rebound' scales the rebound side of the group's laws
+
 
 def scaled_vehicle(vehicle: Vehicle, scales: dict[str, float]) -> Vehicle:
-    """The vehicle with the force laws of the named parameter groups multiplied by their factors."""
+    """The vehicle with the force laws of the named parameter groups multiplied by their factors.
+
+    A key 'group@rebound' or 'group@compression' scales only that side of the group's laws.
+    """
     if not scales:
         return vehicle
     elements = {e.name: e for e in vehicle.force_elements}
     groups = {g.name: g for g in vehicle.parameter_groups}
-    for group_name, factor in scales.items():
+    for key, factor in scales.items():
+        group_name, _, part = key.partition(SIDE_SEPARATOR)
         for member in groups[group_name].members:
             element = elements[member.element]
             law = getattr(element, member.law)
-            elements[member.element] = element.model_copy(update={member.law: law.scaled(factor)})
+            law = law.scaled_side(factor, part) if part else law.scaled(factor)
+            elements[member.element] = element.model_copy(update={member.law: law})
     return vehicle.model_copy(update={"force_elements": tuple(elements[e.name] for e in vehicle.force_elements)})
 
 

@@ -23,4 +23,5 @@ ANALYSES = {
     "variants": {"comparison.csv": _on_extremes(comparison)},
     "critical_damping": {"critical_damping.csv": _on_extremes(critical_damping_table)},
     "sweep": {"sweep.csv": sweep_table},
+    "identification": {},  # its own job writes its tables (rules/identify.smk)
 }

@@ -140,13 +140,16 @@ def _make_role_models(role: str):
             return x, f
 
         def scaled(self, factor: float):
-            def side(s):
-                return Side.model_construct(
-                    knee=Point.model_construct(x=s.knee.x, force=s.knee.force * factor),
-                    reference=Point.model_construct(x=s.reference.x, force=s.reference.force * factor),
-                )
+            return self.scaled_side(factor, "compression").scaled_side(factor, "rebound")
 
-            return self.model_copy(update={"compression": side(self.compression), "rebound": side(self.rebound)})
+        def scaled_side(self, factor: float, part: str):
+            """The law with the forces of one side ('rebound' or 'compression') multiplied by `factor`."""
+            s = getattr(self, part)
+            side = Side.model_construct(
+                knee=Point.model_construct(x=s.knee.x, force=s.knee.force * factor),
+                reference=Point.model_construct(x=s.reference.x, force=s.reference.force * factor),
+            )
+            return self.model_copy(update={part: side})
 
     class Table(Strict):
         __qualname__ = f"{title}Table"
@@ -182,6 +185,13 @@ def _make_role_models(role: str):
 
         def scaled(self, factor: float):
             return self.model_copy(update={"scale": self.scale * factor})
+
+        def scaled_side(self, factor: float, part: str):
+            """The law with the values of one side ('rebound': argument > 0, 'compression': < 0) multiplied."""
+            argument = np.array(self.argument)
+            on_side = argument > 0 if part == "rebound" else argument < 0
+            value = np.where(on_side, np.array(self.value) * factor, self.value)
+            return self.model_copy(update={"value": tuple(value.tolist())})
 
     class Coulomb(Strict):
         """Dry friction: ±`friction` for |argument| ≥ `regularization`, linear in between (regularized Coulomb)."""

@@ -282,7 +282,13 @@ class LoadedStudy:
                     files.append(base / law.file)
         if self.reference_path:
             files.append(self.reference_path)
+        files += self.target_paths()
         return sorted(set(files), key=str)
+
+    def target_paths(self) -> list[Path]:
+        """The measured-value files of an identification study's stages."""
+        stages = self.study.identification.stages if self.study.identification else ()
+        return [self.path.parent / stage.targets.file for stage in stages]
 
 
 def load_study(path: str | Path) -> LoadedStudy:
@@ -315,6 +321,42 @@ def load_study(path: str | Path) -> LoadedStudy:
         _check_sweep(path, loaded)
     if study.variant is not None:
         loaded = _with_variants(path, loaded, [study.variant], "variant")
+    if study.identification is not None:
+        loaded = _check_identification(path, loaded)
+    return loaded
+
+
+def _check_identification(path: Path, loaded: LoadedStudy) -> LoadedStudy:
+    """Stage variants exist, parameters scale parameter groups of them, target files and channels exist."""
+    stages = loaded.study.identification.stages
+    for k, stage in enumerate(stages):
+        key = f"identification.stages[{k}]"
+        if stage.variant is not None:
+            loaded = _with_variants(path, loaded, [stage.variant], f"{key}.variant")
+            # this stage's groups and those identified before it, which stay in force
+            scaled = [p.group for earlier in stages[: k + 1] for p in earlier.parameters]
+            check_variant_keeps(path, loaded, stage.variant, f"{key}.variant", groups=scaled)
+        vehicle = loaded.vehicle_for(stage.variant)
+        groups = {g.name: g for g in vehicle.parameter_groups}
+        for i, parameter in enumerate(stage.parameters):
+            if parameter.group not in groups:
+                raise InputError(
+                    f"{path}: {key}.parameters[{i}].group: {parameter.group!r} is not a parameter group of "
+                    f"{loaded.vehicle_path} (variant {stage.variant or BASE_VARIANT}; it has {sorted(groups)})"
+                )
+            for member in groups[parameter.group].members:
+                law = getattr(vehicle.element(member.element), member.law)
+                if parameter.part != "whole" and law.kind not in ("bilinear", "table"):
+                    raise InputError(
+                        f"{path}: {key}.parameters[{i}].part: {parameter.part} scaling needs bilinear or table laws, "
+                        f"but element {member.element!r} has a {law.kind} {member.law} law"
+                    )
+        file = path.parent / stage.targets.file
+        if not file.is_file():
+            raise InputError(f"{path}: {key}.targets.file: {str(file)!r} does not exist")
+        for i, column in enumerate(stage.targets.columns):
+            if column.channel not in loaded.channels:
+                raise InputError(f"{path}: {key}.targets.columns[{i}].channel: {column.channel!r} is not monitored")
     return loaded
 
 
@@ -380,7 +422,7 @@ def _with_variants(path: Path, loaded: LoadedStudy, names, key: str) -> LoadedSt
     """The study with the vehicle variants it runs loaded (each name a variant of the vehicle file or 'base')."""
     known = {v.name for v in loaded.vehicle.variants} | {BASE_VARIANT}
     for i, name in enumerate(names):
-        where = key if key == "variant" else f"{key}[{i}]"
+        where = key if key.endswith("variant") else f"{key}[{i}]"
         if name not in known:
             raise InputError(
                 f"{path}: {where}: {name!r} is not a variant of {loaded.vehicle_path} (it has {sorted(known)})"

@@ -6,6 +6,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from vdstudy.schema.identification import Identification
 from vdstudy.schema.quantities import Length, Speed, Strict, Time
 
 
@@ -303,7 +304,7 @@ class Study(Strict):
     name: str | None = Field(default=None, description="results land in results/<name>/ (default: file stem)")
     title: str
     description: str | None = None
-    kind: Literal["baseline", "sensitivity", "variants", "critical_damping", "sweep"]
+    kind: Literal["baseline", "sensitivity", "variants", "critical_damping", "sweep", "identification"]
     vehicle: str = Field(description="vehicle file, relative to the study file")
     variant: str | None = Field(default=None, description="a variant of the vehicle file to run (e.g. a loading)")
     speed: Speed | None = Field(default=None, description="driving speed; required on an obstacle track")
@@ -328,6 +329,7 @@ class Study(Strict):
     variants: Variants | None = None
     critical_damping: CriticalDamping | None = None
     sweep: Sweep | None = None
+    identification: Identification | None = None
 
     @model_validator(mode="after")
     def _speed(self):
@@ -343,7 +345,7 @@ class Study(Strict):
 
     @model_validator(mode="after")
     def _kind_block(self):
-        for kind in ("sensitivity", "variants", "critical_damping", "sweep"):
+        for kind in ("sensitivity", "variants", "critical_damping", "sweep", "identification"):
             if self.kind == kind and getattr(self, kind) is None:
                 raise ValueError(f"kind {kind} needs a {kind}: block (see docs/studies.md)")
             if self.kind != kind and getattr(self, kind) is not None:

@@ -1,0 +1,1 @@
+"""Study kind identification: bounded least squares of model factors against measured values."""

@@ -1,0 +1,130 @@
+"""An identification study from start to end: every stage fitted in order, then its tables written.
+
+Writes the files of `vdstudy.identification.outputs` into results/<study>/; the evaluations are cached in
+results/<study>/identification/evaluations/.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from vdstudy.identification.evaluate import StageEvaluator, scale_key
+from vdstudy.identification.fit import confidence_half_width, fit_stage
+from vdstudy.plan import make_plan, stage_targets
+from vdstudy.simulate import atomic_write
+
+
+def identify(study: Path, results: Path, workers: int) -> None:
+    """Fit every stage of the study with `workers` simulation processes and write the result tables."""
+    plan = make_plan(study)
+    settings = plan.loaded.study.identification
+    fixed: dict[str, float] = {}
+    tables = {name: [] for name in ("parameters", "targets", "history", "correlation")}
+    summary = {"workers": workers, "stages": []}
+    with ProcessPoolExecutor(workers) as pool:
+        for k, stage in enumerate(settings.stages):
+            start = time.perf_counter()
+            evaluator = StageEvaluator(
+                plan, stage, dict(fixed), stage_targets(plan, k), pool, results / "identification" / "evaluations", []
+            )
+            fit = fit_stage(evaluator, settings.relative_step, settings.max_evaluations, settings.tolerance)
+            initial, identified = evaluator.values([fit.initial, fit.identified], "report")
+            tight = evaluator.values([fit.identified], "accuracy check", plan.loaded.study.solver.accuracy / 10)[0]
+            fixed.update({scale_key(p): float(x) for p, x in zip(stage.parameters, fit.identified, strict=True)})
+            half_width = confidence_half_width(fit.std_error, fit.degrees_of_freedom, settings.confidence)
+            tables["parameters"].append(_parameter_rows(stage, fit, half_width))
+            tables["targets"].append(_target_rows(stage.name, evaluator.targets, initial, identified, tight))
+            tables["history"].append(_history_rows(stage, fit))
+            tables["correlation"].append(_correlation_rows(stage, fit))
+            summary["stages"].append(
+                {
+                    "stage": stage.name,
+                    "variant": stage.variant,
+                    "message": fit.message,
+                    "cost_initial": fit.history[0]["cost"],
+                    "cost_identified": fit.cost,
+                    "degrees_of_freedom": fit.degrees_of_freedom,
+                    "residual_std": float(np.sqrt(2 * fit.cost / fit.degrees_of_freedom))
+                    if fit.degrees_of_freedom > 0
+                    else None,
+                    "point_evaluations": len(fit.history),
+                    "simulations": sum(not e["cached"] for e in evaluator.log),
+                    "simulation_wall_s": sum(e["wall_s"] for e in evaluator.log if not e["cached"]),
+                    "stage_wall_s": time.perf_counter() - start,
+                }
+            )
+    summary["confidence"] = settings.confidence
+    for name, frames in tables.items():
+        file = "identification.csv" if name == "parameters" else f"identification_{name}.csv"
+        table = pd.concat(frames, ignore_index=True)
+        atomic_write(results / file, lambda p, table=table: table.to_csv(p, index=False, float_format="%.8g"))
+    atomic_write(results / "identification.json", lambda p: p.write_text(json.dumps(summary, indent=2) + "\n"))
+
+
+def _parameter_rows(stage, fit, half_width) -> pd.DataFrame:
+    rows = []
+    for j, p in enumerate(stage.parameters):
+        x = fit.identified[j]
+        rows.append(
+            {
+                "stage": stage.name,
+                "parameter": p.name,
+                "group": p.group,
+                "part": p.part,
+                "initial": p.initial,
+                "identified": x,
+                "lower": p.lower,
+                "upper": p.upper,
+                "std_error": fit.std_error[j],
+                "ci_low": x - half_width[j],
+                "ci_high": x + half_width[j],
+                "at_bound": bool(np.isclose(x, p.lower, rtol=1e-6) or np.isclose(x, p.upper, rtol=1e-6)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _target_rows(stage: str, targets: pd.DataFrame, initial, identified, tight) -> pd.DataFrame:
+    table = targets.drop(columns=["to_target", "load"]).copy()
+    table.insert(0, "stage", stage)
+    table["initial"] = initial
+    table["identified"] = identified
+    table["identified_tight"] = tight
+    table["difference_initial"] = table["initial"] - table["measured"]
+    table["difference_identified"] = table["identified"] - table["measured"]
+    return table
+
+
+def _history_rows(stage, fit) -> pd.DataFrame:
+    best = np.minimum.accumulate([h["cost"] for h in fit.history])
+    rows = []
+    for h, best_cost in zip(fit.history, best, strict=True):
+        for p, x in zip(stage.parameters, h["factors"], strict=True):
+            rows.append(
+                {
+                    "stage": stage.name,
+                    "evaluation": h["evaluation"],
+                    "cost": h["cost"],
+                    "best_cost": best_cost,
+                    "parameter": p.name,
+                    "factor": x,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def _correlation_rows(stage, fit) -> pd.DataFrame:
+    names = [p.name for p in stage.parameters]
+    return pd.DataFrame(
+        [
+            {"stage": stage.name, "parameter": a, "other": b, "correlation": fit.correlation[i, j]}
+            for i, a in enumerate(names)
+            for j, b in enumerate(names)
+        ]
+    )

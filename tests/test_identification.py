@@ -1,0 +1,227 @@
+"""Study kind identification: recovery of known quarter-car parameters, statistics, targets and bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tests.conftest import ROOT
+from vdstudy.analysis.extremes import case_extremes
+from vdstudy.identification.fit import estimate_statistics
+from vdstudy.identification.run import identify
+from vdstudy.plan import Case, make_plan
+from vdstudy.schema import InputError
+from vdstudy.simulate import run_case, scaled_vehicle
+
+TRUTH = {"tire_stiffness": 1.15, "suspension_damping": 0.8}
+CHANNELS = ["suspension_deflection", "body_displacement"]
+TRACK = {
+    "kind": "obstacle_track",
+    "obstacles": [{"position": "1 m", "side": "both"}, {"position": "6 m", "side": "both"}],
+    "run_out": "3 m",
+}
+
+
+def quarter_car_study(write_yaml, kind: str = "baseline", **blocks) -> Path:
+    study = {
+        "title": f"quarter car {kind}",
+        "kind": kind,
+        "vehicle": str(ROOT / "vehicles/quarter_car.yaml"),
+        "speed": "30 km/h",
+        "excitation": TRACK,
+        "channels": CHANNELS,
+        "verify_kinematics": False,
+        **blocks,
+    }
+    return write_yaml(f"{kind}.yaml", study)
+
+
+def identification_block(**targets) -> dict:
+    return {
+        "stages": [
+            {
+                "name": "suspension",
+                "parameters": [
+                    {"name": "tire", "group": "tire_stiffness", "lower": 0.5, "upper": 2.0},
+                    {"name": "damper", "group": "suspension_damping", "lower": 0.5, "upper": 2.0},
+                ],
+                "targets": {"file": "targets.csv", "layout": "extremes_table", "unit": "mm", **targets},
+            }
+        ]
+    }
+
+
+@pytest.fixture
+def measured(write_yaml, tmp_path) -> pd.DataFrame:
+    """The 'measurement': extremes of the quarter car with the TRUTH factors, as an obstacle,value table [mm]."""
+    plan = make_plan(quarter_car_study(write_yaml))
+    extremes = case_extremes(*run_case(plan, Case(name="truth", accuracy=1e-5, scales=TRUTH)))
+    table = extremes.melt(id_vars=["window", "channel"], value_vars=["min", "max"], var_name="value", value_name="mm")
+    table["obstacle"] = table["window"].str.removeprefix("obstacle_").astype(int)
+    return table.pivot(index=["obstacle", "value"], columns="channel", values="mm").reset_index()
+
+
+def run_identification(write_yaml, tmp_path, table: pd.DataFrame, **targets) -> pd.DataFrame:
+    table.to_csv(tmp_path / "targets.csv", index=False)
+    study = quarter_car_study(write_yaml, "identification", identification=identification_block(**targets))
+    identify(study, tmp_path / "results", workers=2)
+    return pd.read_csv(tmp_path / "results/identification.csv").set_index("group")
+
+
+def test_recovers_known_parameters_without_noise(write_yaml, tmp_path, measured):
+    result = run_identification(write_yaml, tmp_path, measured)
+    for group, true in TRUTH.items():
+        assert result.loc[group, "initial"] == 1.0
+        assert result.loc[group, "identified"] == pytest.approx(true, rel=0.02)
+    targets = pd.read_csv(tmp_path / "results/identification_targets.csv")
+    assert len(targets) == 8 and set(targets["set"]) == {"fit"}
+    assert targets["difference_identified"].abs().max() < 0.1 * targets["difference_initial"].abs().max()
+    history = pd.read_csv(tmp_path / "results/identification_history.csv")
+    assert history["best_cost"].is_monotonic_decreasing and history["cost"].iloc[-1] < history["cost"].iloc[0]
+    summary = json.loads((tmp_path / "results/identification.json").read_text())["stages"][0]
+    assert summary["degrees_of_freedom"] == 6 and summary["cost_identified"] < 1e-3 * summary["cost_initial"]
+
+
+def test_noisy_measurement_is_recovered_within_the_reported_confidence(write_yaml, tmp_path, measured):
+    noisy = measured.copy()
+    noise = np.random.default_rng(7).normal(0.0, 0.5, size=(len(noisy), len(CHANNELS)))  # 0.5 mm
+    noisy[CHANNELS] += noise
+    result = run_identification(write_yaml, tmp_path, noisy, fit={"windows": ["obstacle_1", "obstacle_2"]})
+    for group, true in TRUTH.items():
+        row = result.loc[group]
+        assert row["ci_low"] <= true <= row["ci_high"], row
+        assert 0 < row["std_error"] < 0.1  # informative, not vacuous
+    correlation = pd.read_csv(tmp_path / "results/identification_correlation.csv")
+    assert np.allclose(correlation.loc[correlation["parameter"] == correlation["other"], "correlation"], 1.0)
+
+
+def test_validation_targets_are_compared_but_not_fitted(write_yaml, tmp_path, measured):
+    skewed = measured.copy()
+    skewed.loc[skewed["obstacle"] == 2, CHANNELS] += 20.0  # a 'measurement' the model cannot meet
+    run_identification(
+        write_yaml, tmp_path, skewed, fit={"windows": ["obstacle_1"]}, validate={"windows": ["obstacle_2"]}
+    )
+    targets = pd.read_csv(tmp_path / "results/identification_targets.csv")
+    fit, validate = (targets[targets["set"] == s]["difference_identified"].abs() for s in ("fit", "validate"))
+    assert fit.max() < 0.5 and validate.min() > 10.0
+
+
+def test_statistics_match_linear_regression():
+    rng = np.random.default_rng(3)
+    x = np.linspace(0.0, 1.0, 20)
+    y = 2.0 + 3.0 * x + rng.normal(0.0, 0.1, x.size)
+    coefficients, covariance = np.polyfit(x, y, 1, cov=True)
+    jacobian = np.column_stack([x, np.ones_like(x)])  # model a·x + b
+    residuals = jacobian @ coefficients - y
+    std_error, correlation, dof = estimate_statistics(jacobian, residuals)
+    assert dof == 18
+    assert std_error == pytest.approx(np.sqrt(np.diag(covariance)), rel=1e-9)
+    assert correlation[0, 1] == pytest.approx(covariance[0, 1] / np.sqrt(covariance[0, 0] * covariance[1, 1]))
+
+
+def test_side_scaling_changes_only_that_side():
+    vehicle = make_plan(ROOT / "studies/trolleybus_43kmh_damper_variants.yaml").loaded.variants["measured"]
+    law = vehicle.element("damper_rear_left").damping
+    scaled = scaled_vehicle(vehicle, {"Sha_rear@rebound": 0.5}).element("damper_rear_left").damping
+    v, f = law.as_table()
+    v2, f2 = scaled.as_table()
+    assert np.array_equal(v, v2)
+    assert np.allclose(f2[v > 0], 0.5 * f[v > 0]) and np.array_equal(f2[v <= 0], f[v <= 0])
+    front = scaled_vehicle(vehicle, {"Sha_rear@rebound": 0.5}).element("damper_front_left").damping
+    assert np.array_equal(front.as_table()[1], vehicle.element("damper_front_left").damping.as_table()[1])
+    bilinear = make_plan(ROOT / "studies/trolleybus_43kmh_damper_variants.yaml").loaded.variants["bilinear"]
+    law = bilinear.element("damper_rear_left").damping
+    compressed = law.scaled_side(2.0, "compression")
+    assert compressed.compression.reference.force == 2 * law.compression.reference.force
+    assert compressed.rebound == law.rebound
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda b, t: b["stages"][0]["targets"].update(file="missing.csv"), "targets.file: "),
+        (lambda b, t: b["stages"][0]["parameters"][0].update(group="nope"), "parameters[0].group: 'nope' is not"),
+        (
+            lambda b, t: b["stages"][0]["parameters"][1].update(part="rebound"),
+            "parameters[1].part: rebound scaling needs bilinear or table laws",
+        ),
+        (lambda b, t: b["stages"][0]["parameters"][0].update(initial=3.0), "lower ≤ initial ≤ upper"),
+        (lambda b, t: t.__setitem__("obstacle", t["obstacle"] + 5), "window 'obstacle_6' is not one of"),
+        (lambda b, t: b["stages"][0]["targets"].update(unit="kN"), "'kN' does not fit channel"),
+        (
+            lambda b, t: b["stages"][0]["targets"].update(fit={"windows": ["obstacle_1"]}, validate={}),
+            "selected both to fit and to validate",
+        ),
+        (lambda b, t: b["stages"][0]["targets"].update(fit={"windows": ["obstacle_9"]}), "fit: selects no target"),
+        (lambda b, t: b["stages"][0].update(variant="laden"), "variant: 'laden' is not a variant"),
+    ],
+)
+def test_bad_identification_input_names_file_and_key(write_yaml, tmp_path, change, message):
+    table = pd.DataFrame(
+        {"obstacle": [1, 1, 2, 2], "value": ["min", "max"] * 2, "suspension_deflection": [-1.0, 1, -1, 1]}
+    )
+    block = identification_block()
+    change(block, table)
+    table.to_csv(tmp_path / "targets.csv", index=False)
+    study = quarter_car_study(write_yaml, "identification", identification=block)
+    with pytest.raises(InputError) as error:
+        make_plan(study)
+    assert str(study) in str(error.value) or "targets.csv" in str(error.value) or "missing.csv" in str(error.value)
+    assert message in str(error.value)
+
+
+def test_identification_runs_in_the_workflow_and_replays_its_cached_simulations(write_yaml, tmp_path, measured):
+    from tests.workflow import LOCAL, SNAKEMAKE
+
+    measured.to_csv(tmp_path / "targets.csv", index=False)
+    quarter_car_study(write_yaml, "identification", identification=identification_block())
+    (tmp_path / "identification.yaml").rename(tmp_path / "study.yaml")
+    command = [*SNAKEMAKE, *LOCAL, "--config", "studies=study.yaml"]
+
+    def run(*extra: str) -> dict:
+        done = subprocess.run([*command, *extra], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+        assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+        return json.loads((tmp_path / "results/study/identification.json").read_text())["stages"][0]
+
+    first = run()
+    assert first["simulations"] > 4
+    report = (tmp_path / "results/study/report.html").read_text()
+    identified = pd.read_csv(tmp_path / "results/study/identification.csv").set_index("group")
+    assert f"{identified.loc['tire_stiffness', 'identified']:.4g}" in report and "Stage suspension" in report
+    assert (tmp_path / "results/study/report.pdf").stat().st_size > 10_000
+    assert "study" in (tmp_path / "results/index.html").read_text()
+    second = run("--forcerun", "identify")  # the job reruns: every simulation is cached
+    assert second["simulations"] == 0 and second["point_evaluations"] == first["point_evaluations"]
+    assert pd.read_csv(tmp_path / "results/study/identification.csv").set_index("group").equals(identified)
+
+
+def test_a_stage_variant_that_removes_an_identified_group_is_an_error(tmp_path):
+    study = (ROOT / "studies/bogie_angular_stiffness_identification.yaml").read_text()
+    study = study.replace("../vehicles/", f"{ROOT}/vehicles/").replace(
+        "file: reference/", f"file: {ROOT}/studies/reference/"
+    )
+    study = study.replace("variant: stage3", "variant: stage1")  # stage 1 has no leashes (stage 2's) and no ties
+    (tmp_path / "bogie.yaml").write_text(study)
+    with pytest.raises(
+        InputError,
+        match=r"stages\[2\]\.variant: variant 'stage1' removes force element 'leash_left', which parameter group 'lea",
+    ):
+        make_plan(tmp_path / "bogie.yaml")
+
+
+def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
+    """The 2017 paper's Table 1: K_phi fitted per stage, the held-out X and phi within 3 % of the bench test."""
+    identify(ROOT / "studies/bogie_angular_stiffness_identification.yaml", tmp_path, workers=1)
+    targets = pd.read_csv(tmp_path / "identification_targets.csv")
+    discrepancy = (targets["identified"] / targets["measured"] - 1).abs()
+    assert len(targets) == 9 and (discrepancy <= 0.03).all(), targets
+    fitted = targets[targets["set"] == "fit"]
+    assert (fitted["target"] == "K_phi_kNm_per_rad").all() and (discrepancy[fitted.index] < 1e-4).all()
+    parameters = pd.read_csv(tmp_path / "identification.csv")
+    assert list(parameters["parameter"]) == ["wedges", "leashes", "ties"]
+    assert parameters["identified"].between(0.5, 2.0).all()  # the first estimates were within a factor 2
