@@ -29,6 +29,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/run.py --out bench/results.json
 	$(BIN)/python bench/study_parallelism.py --out bench/results.json
+	$(BIN)/python bench/identification.py --out bench/results.json
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench scripts

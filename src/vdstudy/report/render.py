@@ -15,6 +15,7 @@ from vdstudy.analysis.extremes import COLUMNS
 from vdstudy.plan import StudyPlan, make_plan
 from vdstudy.report.critical_damping import oscillograms, table2_rows
 from vdstudy.report.figures import svg_text, time_histories
+from vdstudy.report.identification import identification_sections
 from vdstudy.report.pdf import write_pdf
 from vdstudy.report.provenance import provenance, report_command
 from vdstudy.report.sensitivity import sensitivity_sections
@@ -33,6 +34,7 @@ from vdstudy.simulate import atomic_write
 
 REPORTS = Path(__file__).resolve().parents[3] / "reports"
 FREE_WINDOW = "extremes are taken over the whole free oscillation"
+STATIC_WINDOW = "extremes are taken over the load steps, from unloaded to full load (window 'load')"
 WINDOW_DEFINITION = (
     "extremes per obstacle are taken from the moment the front axle reaches the obstacle "
     "until just before it reaches the next one, or the end of the run"
@@ -69,7 +71,8 @@ def read_results(plan: StudyPlan, directory: Path) -> Results:
 def what_was_run(plan: StudyPlan, results: Results) -> dict:
     """Vehicle, speed (km/h), obstacles (m, mm), solver, the main case's static equilibrium, windows (s)."""
     study = plan.loaded.study
-    main = results.records[plan.main_case] if results.completed(plan.main_case) else None
+    static = study.excitation is not None and study.excitation.kind == "static_load"
+    main = results.records[plan.main_case] if plan.cases and results.completed(plan.main_case) else None
     return {
         "vehicle": plan.loaded.vehicle.name,
         "vehicle_description": plan.loaded.vehicle.description,
@@ -89,12 +92,13 @@ def what_was_run(plan: StudyPlan, results: Results) -> dict:
         "offsets": [o.model_dump() for o in getattr(study.excitation, "offsets", ())],
         "run_out_m": getattr(study.excitation, "run_out", None),
         "excitation_text": excitation_text(study),
+        "static": static,
         "duration_s": plan.duration,
         "solver": study.solver.model_dump(),
         "kinematics": study.kinematics,
         "equilibrium": main["static_equilibrium"] if main else None,
         "windows": plan.windows,
-        "window_definition": WINDOW_DEFINITION if plan.on_track else FREE_WINDOW,
+        "window_definition": WINDOW_DEFINITION if plan.on_track else STATIC_WINDOW if static else FREE_WINDOW,
     }
 
 
@@ -103,6 +107,11 @@ def excitation_text(study) -> str:
     excitation = study.excitation
     if excitation is None or excitation.kind == "initial_offset":
         return "free oscillation on a level track from an initial offset of the static equilibrium"
+    if excitation.kind == "static_load":
+        return (
+            f"static equilibrium under the vehicle's applied loads, raised to full load in {excitation.steps} "
+            "steps (no time integration); channels relative to the unloaded equilibrium"
+        )
     if excitation.kind == "random_track":
         rails = "the same on both rails" if excitation.same_on_both_rails else "independent on the two rails"
         band = f"{excitation.shortest_wavelength:g} – {excitation.longest_wavelength:g} m"
@@ -209,12 +218,21 @@ def sweep_report_sections(plan: StudyPlan, results: Results) -> dict:
     }
 
 
+def identification_report_sections(plan: StudyPlan, results: Results) -> dict:
+    """An identification study: estimates, correlations, residuals, history (results/<study>/identification*)."""
+    return {
+        "reference": plan.loaded.study.reference,
+        "identification": identification_sections(plan, results.directory, inline_svg),
+    }
+
+
 SECTIONS = {
     "baseline": baseline_sections,
     "sensitivity": sensitivity_report_sections,
     "variants": variants_report_sections,
     "critical_damping": critical_damping_report_sections,
     "sweep": sweep_report_sections,
+    "identification": identification_report_sections,
 }
 
 

@@ -1,0 +1,49 @@
+"""Benchmark of the identification kind, merged into bench/results.json.
+
+The trolleybus rebound identification (studies/trolleybus_43kmh_rear_damper_identification.yaml) fitted with 1
+and with 2 simulation processes, each from an empty evaluation cache: wall time, simulations and the speed-up
+of running the Jacobian columns side by side (2 factors: 2 columns per iteration).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "studies/trolleybus_43kmh_rear_damper_identification.yaml"
+
+
+def fit_wall(workers: int) -> dict:
+    """Wall time [s] of the whole identification with `workers` processes and what it simulated."""
+    from vdstudy.identification.run import identify
+
+    with tempfile.TemporaryDirectory() as folder:
+        start = time.perf_counter()
+        identify(STUDY, Path(folder), workers)
+        wall = time.perf_counter() - start
+        stage = json.loads((Path(folder) / "identification.json").read_text())["stages"][0]
+    return {"wall_s": wall, "simulations": stage["simulations"], "simulation_wall_s": stage["simulation_wall_s"]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--out", default=str(ROOT / "bench/results.json"))
+    args = parser.parse_args()
+    serial, parallel = fit_wall(1), fit_wall(2)
+    results = {
+        "identification_trolleybus_1_worker": serial,
+        "identification_trolleybus_2_workers": parallel,
+        "identification_trolleybus_speedup": serial["wall_s"] / parallel["wall_s"],
+    }
+    path = Path(args.out)
+    merged = {**(json.loads(path.read_text()) if path.exists() else {}), **results}
+    path.write_text(json.dumps(merged, indent=2, sort_keys=True) + "\n")
+    print(json.dumps(results, indent=2, sort_keys=True))
+
+
+if __name__ == "__main__":
+    main()
