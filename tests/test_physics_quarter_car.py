@@ -10,12 +10,12 @@ from scipy.integrate import solve_ivp
 from tests.conftest import ROOT, one_dof
 from vdstudy.analysis.modal import modes
 from vdstudy.excitation import obstacle_height
-from vdstudy.model.statics import solve_static_equilibrium
+from vdstudy.model.statics import SETTLED, solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 from vdstudy.schema import load_vehicle
 from vdstudy.schema.study import Solver
-from vdstudy.simulate import integrate, run_case
+from vdstudy.simulate import integrate, run_case, scaled_vehicle
 
 G = 9.81
 MS, MU, KS, CS, KT, CT = 250.0, 35.0, 16e3, 1.2e3, 180e3, 100.0  # vehicles/quarter_car.yaml
@@ -37,6 +37,19 @@ def test_static_deflections_are_m_g_over_k(write_yaml):
     suspension_deflection = q[1] - q[0]
     assert tire_deflection == pytest.approx((MS + MU) * G / KT, rel=1e-9)
     assert suspension_deflection == pytest.approx(MS * G / KS, rel=1e-9)
+
+
+@pytest.mark.parametrize("factor", [0.9, 1.15])
+def test_static_equilibrium_with_a_scaled_preloaded_spring(write_yaml, factor):
+    """Scaling the suspension law scales its preload too: the body rises or sinks while the tire, which just
+    touches the road in the design configuration, must carry the whole weight (the root finders alone stall)."""
+    vehicle = scaled_vehicle(quarter_car(write_yaml), {"suspension_stiffness": factor})
+    equilibrium = solve_static_equilibrium(build_system(vehicle))
+    preload = MS * G  # the file's preload carries the body in the design configuration
+    extension = preload * (1 - 1 / factor) / KS  # factor·(−preload + KS·s) = −MS·G
+    assert -equilibrium.q[1] == pytest.approx((MS + MU) * G / KT, rel=1e-9)
+    assert equilibrium.q[0] - equilibrium.q[1] == pytest.approx(extension, rel=1e-7)
+    assert equilibrium.method == SETTLED
 
 
 def test_undamped_natural_frequencies_match_the_two_dof_eigenvalues(write_yaml):

@@ -118,7 +118,7 @@ def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):
     x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, plan.initial_offsets(case)))
     times, states, statistics = integrate(system, x0, duration, plan.loaded.study.solver, case.accuracy)
     statics = {
-        "method": "solved (scipy root, hybr)",
+        "method": f"solved: {equilibrium.method}",
         "residual": equilibrium.residual,
         "evaluations": equilibrium.iterations,
     }

@@ -31,7 +31,8 @@ def static_load_run(system: VehicleSystem, steps: int) -> tuple[np.ndarray, np.n
     equilibria = solve_load_steps(system, steps)
     states = np.column_stack([system.rest_state(e.q) for e in equilibria])
     statics = {
-        "method": "solved (scipy root, hybr) at every load factor, each from the previous equilibrium",
+        "method": "solved at every load factor, each from the previous equilibrium: "
+        + ", ".join(sorted({e.method for e in equilibria})),
         "residual": max(e.residual for e in equilibria),
         "evaluations": sum(e.iterations for e in equilibria),
         "load_factors": load_factors(steps).tolist(),

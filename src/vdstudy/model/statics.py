@@ -5,6 +5,10 @@ at zero velocity on the flat road, starting from the design configuration (or a 
 accepted on the residual generalized forces M(q)·v̇, so that a light body (a damper's auxiliary mass) does not
 dominate the tolerance, relative to the forces that act: the weight (where gravity does work) and the applied
 loads. The largest residual force is returned so every case can state how well the equilibrium was met.
+
+Where the root finders stall from the start (a tire that just touches the road there while a changed preload
+pushes its wheel down: its force law has a kink at zero and is flat beyond), the vehicle is first let settle
+for a few seconds with extra damping on the frozen, flat road, and the root is solved from there.
 """
 
 from __future__ import annotations
@@ -12,10 +16,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
 from vdstudy.model.system import VehicleSystem
 from vdstudy.schema.vehicle import AppliedLoad
+
+# hybr first; Levenberg-Marquardt where hybr stalls at a just-touching tire (a kink of its law); options per nq
+ROOT_FINDERS = {
+    "hybr": lambda nq: {"xtol": 1e-13, "maxfev": 200 * (nq + 1)},
+    "lm": lambda nq: {"xtol": 1e-15, "ftol": 1e-15},
+}
+SETTLED = "settled 3 s with extra damping, then scipy root (hybr)"
 
 
 class StaticEquilibriumError(RuntimeError):
@@ -27,6 +39,7 @@ class Equilibrium:
     q: np.ndarray  # joint coordinates [m, rad]
     residual: float  # largest remaining generalized force [N, N m]
     iterations: int
+    method: str = "scipy root (hybr)"
 
 
 def force_scale(system: VehicleSystem, plant_context) -> float:
@@ -62,18 +75,40 @@ def solve_static_equilibrium(
 
     # solved for the step from the start: finite-difference steps relative to a tiny coordinate of a warm start
     # (1e-17 m) would be lost in rounding
-    solution = root(accelerations, np.zeros(nq), method="hybr", options={"xtol": 1e-13, "maxfev": 200 * (nq + 1)})
-    residual = largest_residual_force(solution.x)
+    best = None
+    for method, options in ROOT_FINDERS.items():
+        solution = root(accelerations, np.zeros(nq), method=method, options=options(nq))
+        residual = largest_residual_force(solution.x)
+        if best is None or residual < best[2] or not np.isfinite(best[2]):
+            best = (f"scipy root ({method})", solution, residual)
+        if residual <= tolerance:
+            break
+    method, solution, residual = best
     if not residual <= tolerance:
-        # hybr can stall where a tire just touches at the design configuration (a kink of its law);
-        # Levenberg-Marquardt from the same start gets past it
-        fallback = root(accelerations, np.zeros(nq), method="lm", options={"xtol": 1e-15, "ftol": 1e-15})
-        fallback_residual = largest_residual_force(fallback.x)
-        if fallback_residual < residual or not np.isfinite(residual):
-            solution, residual = fallback, fallback_residual
+        relaxed = root(
+            accelerations, settle(system, context, start) - start, method="hybr", options=ROOT_FINDERS["hybr"](nq)
+        )
+        relaxed_residual = largest_residual_force(relaxed.x)
+        if relaxed_residual < residual or not np.isfinite(residual):
+            method, solution, residual = SETTLED, relaxed, relaxed_residual
     if not residual <= tolerance:  # also a NaN residual
         raise StaticEquilibriumError(
             f"no static equilibrium found: largest residual generalized force {residual:.3g} N after "
             f"{solution.nfev} evaluations ({solution.message}); check the supports (tires, springs) and preloads"
         )
-    return Equilibrium(q=start + solution.x, residual=residual, iterations=int(solution.nfev))
+    return Equilibrium(q=start + solution.x, residual=residual, iterations=int(solution.nfev), method=method)
+
+
+def settle(system: VehicleSystem, context, start: np.ndarray, seconds: float = 3.0, damping: float = 5.0) -> np.ndarray:
+    """Joint coordinates after `seconds` [s] of motion from rest at `start` on the road frozen at t = 0, with an
+    extra velocity damping of `damping` [1/s] on every coordinate: a start inside the root finders' reach."""
+    nq, nv = system.nq, system.plant.num_velocities()
+
+    def rates(_, x):  # dampers in series with bushings stay force-free: the extra damping settles
+        state = system.rest_state(x[:nq])
+        state[nq : nq + nv] = x[nq:]
+        derivative = system.state_derivatives(context, state)
+        return np.concatenate([derivative[:nq], derivative[nq : nq + nv] - damping * x[nq:]])
+
+    motion = solve_ivp(rates, (0.0, seconds), np.concatenate([start, np.zeros(nv)]), rtol=1e-4, atol=1e-9)
+    return motion.y[:nq, -1]
