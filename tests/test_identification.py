@@ -225,3 +225,28 @@ def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
     parameters = pd.read_csv(tmp_path / "identification.csv")
     assert list(parameters["parameter"]) == ["wedges", "leashes", "ties"]
     assert parameters["identified"].between(0.5, 2.0).all()  # the first estimates were within a factor 2
+
+
+def test_a_failing_simulation_stops_the_fit_and_leaves_earlier_results(
+    write_yaml, tmp_path, measured, monkeypatch, capsys
+):
+    from concurrent.futures import ThreadPoolExecutor
+
+    import vdstudy.simulate
+    from vdstudy.cli import main
+
+    run_identification(write_yaml, tmp_path, measured)  # a complete earlier result
+    before = {p.name: p.read_bytes() for p in (tmp_path / "results").glob("identification*.*")}
+
+    def failing(plan, case):
+        raise RuntimeError("the integrator failed at t = 0.5000 s")
+
+    monkeypatch.setattr(vdstudy.simulate, "run_case", failing)
+    monkeypatch.setattr("vdstudy.identification.run.ProcessPoolExecutor", ThreadPoolExecutor)  # in this process
+    (tmp_path / "results/identification").rename(tmp_path / "old_cache")  # nothing cached: it must simulate
+    study = tmp_path / "identification.yaml"
+    assert main(["identify", "--study", str(study), "--results", str(tmp_path / "results"), "--workers", "1"]) == 1
+    assert {p.name: p.read_bytes() for p in (tmp_path / "results").glob("identification*.*")} == before
+    message = capsys.readouterr().err
+    assert "failed: case with scales {'tire_stiffness': 1.0, 'suspension_damping': 1.0}" in message
+    assert "the integrator failed at t = 0.5000 s" in message
