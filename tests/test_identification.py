@@ -15,6 +15,7 @@ from vdstudy.analysis.extremes import case_extremes
 from vdstudy.identification.fit import estimate_statistics
 from vdstudy.identification.run import identify
 from vdstudy.plan import Case, make_plan
+from vdstudy.report.render import render_report
 from vdstudy.schema import InputError
 from vdstudy.simulate import run_case, scaled_vehicle
 
@@ -225,6 +226,12 @@ def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
     parameters = pd.read_csv(tmp_path / "identification.csv")
     assert list(parameters["parameter"]) == ["wedges", "leashes", "ties"]
     assert parameters["identified"].between(0.5, 2.0).all()  # the first estimates were within a factor 2
+    render_report(ROOT / "studies/bogie_angular_stiffness_identification.yaml", tmp_path, tmp_path / "report.html")
+    html = (tmp_path / "report.html").read_text()
+    assert "Table 1. Measured values and the identified model per stage" in html
+    assert html.count("discrepancy [%]") == 3 and html.count("<td>+0.00</td>") == 3  # K_phi of each stage
+    for k_t in parameters["identified"].iloc[2:] * 3000.0:  # the file's first estimate of the tie stiffness
+        assert f"{k_t:.4g} kN/m (from 3000)" in html
 
 
 def test_a_failing_simulation_stops_the_fit_and_leaves_earlier_results(

@@ -57,6 +57,7 @@ def identification_sections(plan: StudyPlan, directory: Path, inline_svg) -> dic
                 "accuracy_change": float((targets["identified_tight"] - targets["identified"]).abs().max()),
                 "unit": targets["unit"].iloc[0] if targets["unit"].nunique() == 1 else "",
                 "figure": inline_svg(convergence_figure(history, stage.name)),
+                "targets_figure": inline_svg(targets_figure(targets, stage.name)),
             }
         )
     return {
@@ -162,4 +163,33 @@ def convergence_figure(history: pd.DataFrame, stage: str) -> Figure:
     factor_axes.legend(fontsize="small", frameon=False)
     for ax in (cost_axes, factor_axes):
         ax.grid(True, linewidth=0.3, color="0.8")
+    return figure
+
+
+def targets_figure(targets: pd.DataFrame, stage: str) -> Figure:
+    """Every target: measured, and the model at the initial and the identified factors, fitted ones first; in
+    the targets' unit, or as the relative difference [%] when the units differ."""
+    ordered = pd.concat([targets[targets["set"] == "fit"], targets[targets["set"] != "fit"]])
+    x = np.arange(len(ordered))
+    figure = Figure(figsize=(7.0, 3.2), layout="constrained")
+    ax = figure.subplots()
+    styles = {"initial": {"markerfacecolor": "none", "color": "0.4"}, "identified": {"color": "tab:blue"}}
+    if ordered["unit"].nunique() == 1:
+        ax.plot(x, ordered["measured"], "s", color="black", label="measured")
+        for column, style in styles.items():
+            ax.plot(x, ordered[column], "o", label=column, **style)
+        ax.set_ylabel(f"value [{ordered['unit'].iloc[0]}]")
+    else:
+        for column, style in styles.items():
+            ax.plot(x, 100 * (ordered[column] / ordered["measured"] - 1), "o", label=column, **style)
+        ax.axhline(0.0, color="black", linewidth=0.8, label="measured")
+        ax.set_ylabel("model / measured − 1 [%]")
+    held_out = int((ordered["set"] == "fit").sum())
+    if held_out < len(ordered):
+        ax.axvspan(held_out - 0.5, len(ordered) - 0.5, color="0.92", label="held out")
+    ax.set_xticks(x, ordered["target"].str.replace("obstacle_", "obstacle ").str.replace(".", " "), rotation=90)
+    ax.tick_params(axis="x", labelsize="x-small")
+    ax.set_title(f"stage {stage}", loc="left", fontsize="medium")
+    ax.grid(True, axis="y", linewidth=0.3, color="0.8")
+    figure.legend(*ax.get_legend_handles_labels(), loc="outside upper right", ncols=4, fontsize="small", frameon=False)
     return figure
