@@ -234,26 +234,33 @@ def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
         assert f"{k_t:.4g} kN/m (from 3000)" in html
 
 
-def test_a_failing_simulation_stops_the_fit_and_leaves_earlier_results(
-    write_yaml, tmp_path, measured, monkeypatch, capsys
-):
+def test_a_failing_simulation_is_recorded_and_reported_not_dropped(write_yaml, tmp_path, measured, monkeypatch, capsys):
     from concurrent.futures import ThreadPoolExecutor
 
     import vdstudy.simulate
     from vdstudy.cli import main
-
-    run_identification(write_yaml, tmp_path, measured)  # a complete earlier result
-    before = {p.name: p.read_bytes() for p in (tmp_path / "results").glob("identification*.*")}
+    from vdstudy.report.index import render_index
+    from vdstudy.report.summary import write_summary
 
     def failing(plan, case):
         raise RuntimeError("the integrator failed at t = 0.5000 s")
 
     monkeypatch.setattr(vdstudy.simulate, "run_case", failing)
     monkeypatch.setattr("vdstudy.identification.run.ProcessPoolExecutor", ThreadPoolExecutor)  # in this process
-    (tmp_path / "results/identification").rename(tmp_path / "old_cache")  # nothing cached: it must simulate
-    study = tmp_path / "identification.yaml"
-    assert main(["identify", "--study", str(study), "--results", str(tmp_path / "results"), "--workers", "1"]) == 1
-    assert {p.name: p.read_bytes() for p in (tmp_path / "results").glob("identification*.*")} == before
-    message = capsys.readouterr().err
-    assert "failed: case with scales {'tire_stiffness': 1.0, 'suspension_damping': 1.0}" in message
-    assert "the integrator failed at t = 0.5000 s" in message
+    measured.to_csv(tmp_path / "targets.csv", index=False)
+    study = quarter_car_study(write_yaml, "identification", identification=identification_block())
+    results = tmp_path / "results/identification"
+    assert main(["identify", "--study", str(study), "--results", str(results), "--workers", "1"]) == 0
+    summary = json.loads((results / "identification.json").read_text())
+    assert summary["status"] == "failed" and summary["stage_status"] == {"suspension": "failed"}
+    assert (
+        "stage suspension: case with scales {'tire_stiffness': 1.0, 'suspension_damping': 1.0} failed"
+        in (summary["reason"])
+    )
+    assert "the integrator failed at t = 0.5000 s" in summary["reason"] and "failed" in capsys.readouterr().err
+    assert pd.read_csv(results / "identification.csv").empty  # no stage completed: no estimate, only headers
+    render_report(study, results, results / "report.html")
+    assert "The identification did not complete: stage suspension" in (results / "report.html").read_text()
+    write_summary(make_plan(study), results / "summary.json")
+    render_index(tmp_path / "results", tmp_path / "results/index.html")
+    assert "1 failed" in (tmp_path / "results/index.html").read_text()

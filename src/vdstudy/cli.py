@@ -60,14 +60,9 @@ def _analyse(args) -> int:
 
 
 def _identify(args) -> int:
-    from vdstudy.identification.evaluate import EvaluationError
     from vdstudy.identification.run import identify
 
-    try:
-        identify(Path(args.study), Path(args.results), args.workers)
-    except EvaluationError as exc:  # the fit stops; no result table is written, earlier ones stay untouched
-        print(f"identification of {args.study} failed: {exc}", file=sys.stderr)
-        return 1
+    identify(Path(args.study), Path(args.results), args.workers)  # a failed fit is recorded as a result
     return 0
 
 

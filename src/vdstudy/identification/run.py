@@ -7,6 +7,7 @@ results/<study>/identification/evaluations/.
 from __future__ import annotations
 
 import json
+import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -14,57 +15,86 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vdstudy.identification.evaluate import StageEvaluator, scale_key
+from vdstudy.identification.evaluate import EvaluationError, StageEvaluator, scale_key
 from vdstudy.identification.fit import confidence_half_width, fit_stage
 from vdstudy.plan import make_plan, stage_targets
 from vdstudy.simulate import atomic_write
 
+COLUMNS = {
+    "parameters": ["stage", "parameter", "group", "part", "initial", "identified", "lower", "upper", "std_error"]
+    + ["ci_low", "ci_high", "at_bound"],
+    "targets": ["stage", "target", "set", "channel", "window", "extreme", "column", "unit", "measured", "initial"]
+    + ["identified", "identified_tight", "difference_initial", "difference_identified"],
+    "history": ["stage", "evaluation", "cost", "best_cost", "parameter", "factor"],
+    "correlation": ["stage", "parameter", "other", "correlation"],
+}
+
 
 def identify(study: Path, results: Path, workers: int) -> None:
-    """Fit every stage of the study with `workers` simulation processes and write the result tables."""
+    """Fit every stage of the study with `workers` simulation processes and write the result tables.
+
+    A simulation that fails stops the fit: the tables then hold the stages completed before it, and
+    identification.json says which stage failed and why (status 'failed'), so the report and the index show it.
+    """
     plan = make_plan(study)
     settings = plan.loaded.study.identification
     fixed: dict[str, float] = {}
-    tables = {name: [] for name in ("parameters", "targets", "history", "correlation")}
-    summary = {"workers": workers, "stages": []}
+    tables = {name: [] for name in COLUMNS}
+    summary = {"status": "complete", "workers": workers, "confidence": settings.confidence, "stages": []}
+    summary["stage_status"] = {stage.name: "not run" for stage in settings.stages}
     with ProcessPoolExecutor(workers) as pool:
         for k, stage in enumerate(settings.stages):
-            start = time.perf_counter()
             evaluator = StageEvaluator(
                 plan, stage, dict(fixed), stage_targets(plan, k), pool, results / "identification" / "evaluations", []
             )
-            fit = fit_stage(evaluator, settings.relative_step, settings.max_evaluations, settings.tolerance)
-            initial, identified = evaluator.values([fit.initial, fit.identified], "report")
-            tight = evaluator.values([fit.identified], "accuracy check", plan.loaded.study.solver.accuracy / 10)[0]
-            fixed.update({scale_key(p): float(x) for p, x in zip(stage.parameters, fit.identified, strict=True)})
-            half_width = confidence_half_width(fit.std_error, fit.degrees_of_freedom, settings.confidence)
-            tables["parameters"].append(_parameter_rows(stage, fit, half_width))
-            tables["targets"].append(_target_rows(stage.name, evaluator.targets, initial, identified, tight))
-            tables["history"].append(_history_rows(stage, fit))
-            tables["correlation"].append(_correlation_rows(stage, fit))
-            summary["stages"].append(
-                {
-                    "stage": stage.name,
-                    "variant": stage.variant,
-                    "message": fit.message,
-                    "cost_initial": fit.history[0]["cost"],
-                    "cost_identified": fit.cost,
-                    "degrees_of_freedom": fit.degrees_of_freedom,
-                    "residual_std": float(np.sqrt(2 * fit.cost / fit.degrees_of_freedom))
-                    if fit.degrees_of_freedom > 0
-                    else None,
-                    "point_evaluations": len(fit.history),
-                    "simulations": sum(not e["cached"] for e in evaluator.log),
-                    "simulation_wall_s": sum(e["wall_s"] for e in evaluator.log if not e["cached"]),
-                    "stage_wall_s": time.perf_counter() - start,
-                }
-            )
-    summary["confidence"] = settings.confidence
+            try:
+                rows, stage_summary, identified = _fit_and_tabulate(plan, evaluator)
+            except EvaluationError as exc:
+                summary.update(status="failed", reason=f"stage {stage.name}: {exc}")
+                summary["stage_status"][stage.name] = "failed"
+                print(f"identification of {plan.name} failed: {summary['reason']}", file=sys.stderr)
+                break
+            fixed.update(identified)
+            for name, frame in rows.items():
+                tables[name].append(frame)
+            summary["stages"].append(stage_summary)
+            summary["stage_status"][stage.name] = "complete"
     for name, frames in tables.items():
         file = "identification.csv" if name == "parameters" else f"identification_{name}.csv"
-        table = pd.concat(frames, ignore_index=True)
+        table = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=COLUMNS[name])
         atomic_write(results / file, lambda p, table=table: table.to_csv(p, index=False, float_format="%.8g"))
     atomic_write(results / "identification.json", lambda p: p.write_text(json.dumps(summary, indent=2) + "\n"))
+
+
+def _fit_and_tabulate(plan, evaluator: StageEvaluator) -> tuple[dict[str, pd.DataFrame], dict, dict[str, float]]:
+    """Fit one stage: its rows of every table, its summary and its identified factors (case-scales keys)."""
+    start = time.perf_counter()
+    settings, stage = plan.loaded.study.identification, evaluator.stage
+    fit = fit_stage(evaluator, settings.relative_step, settings.max_evaluations, settings.tolerance)
+    initial, identified = evaluator.values([fit.initial, fit.identified], "report")
+    tight = evaluator.values([fit.identified], "accuracy check", plan.loaded.study.solver.accuracy / 10)[0]
+    half_width = confidence_half_width(fit.std_error, fit.degrees_of_freedom, settings.confidence)
+    rows = {
+        "parameters": _parameter_rows(stage, fit, half_width),
+        "targets": _target_rows(stage.name, evaluator.targets, initial, identified, tight),
+        "history": _history_rows(stage, fit),
+        "correlation": _correlation_rows(stage, fit),
+    }
+    dof = fit.degrees_of_freedom
+    summary = {
+        "stage": stage.name,
+        "variant": stage.variant,
+        "message": fit.message,
+        "cost_initial": fit.history[0]["cost"],
+        "cost_identified": fit.cost,
+        "degrees_of_freedom": dof,
+        "residual_std": float(np.sqrt(2 * fit.cost / dof)) if dof > 0 else None,
+        "point_evaluations": len(fit.history),
+        "simulations": sum(not e["cached"] for e in evaluator.log),
+        "simulation_wall_s": sum(e["wall_s"] for e in evaluator.log if not e["cached"]),
+        "stage_wall_s": time.perf_counter() - start,
+    }
+    return rows, summary, {scale_key(p): float(x) for p, x in zip(stage.parameters, fit.identified, strict=True)}
 
 
 def _parameter_rows(stage, fit, half_width) -> pd.DataFrame:

@@ -34,7 +34,9 @@ def identification_sections(plan: StudyPlan, directory: Path, inline_svg) -> dic
     results = read_identification(directory)
     settings = plan.loaded.study.identification
     stages = []
-    for stage, summary in zip(settings.stages, results["summary"]["stages"], strict=True):
+    completed = {summary["stage"]: summary for summary in results["summary"]["stages"]}
+    for stage in [s for s in settings.stages if s.name in completed]:
+        summary = completed[stage.name]
         parameters = results["parameters"][results["parameters"]["stage"] == stage.name]
         targets = results["targets"][results["targets"]["stage"] == stage.name]
         history = results["history"][results["history"]["stage"] == stage.name]
@@ -62,6 +64,9 @@ def identification_sections(plan: StudyPlan, directory: Path, inline_svg) -> dic
         )
     return {
         "settings": settings,
+        "status": results["summary"]["status"],
+        "reason": results["summary"].get("reason", ""),
+        "stage_status": results["summary"]["stage_status"],
         "stages": stages,
         "workers": results["summary"]["workers"],
         "confidence": results["summary"]["confidence"],
@@ -102,7 +107,8 @@ def agreement_by_set(targets: pd.DataFrame) -> list[dict]:
 def staged_table(plan: StudyPlan, targets: pd.DataFrame) -> dict | None:
     """Stages whose targets are table columns, in that table's layout (e.g. Table 1 of the 2017 paper): per stage
     the measured row and the identified model's row, and the discrepancy [%] of every column."""
-    stages = [s for s in plan.loaded.study.identification.stages if s.targets.layout == "columns"]
+    done = set(targets["stage"])
+    stages = [s for s in plan.loaded.study.identification.stages if s.targets.layout == "columns" and s.name in done]
     if not stages:
         return None
     specs = [c for s in stages for c in s.targets.columns]

@@ -19,6 +19,8 @@ def write_summary(plan: StudyPlan, path: Path) -> None:
         "kind": plan.loaded.study.kind,
         "cases": [case.name for case in plan.cases],
     }
+    if plan.loaded.study.kind == "identification":  # no cases: its stages' status ('complete', 'failed', 'not run')
+        summary["stages"] = json.loads((path.parent / "identification.json").read_text())["stage_status"]
     atomic_write(path, lambda p: p.write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n"))
 
 
