@@ -15,8 +15,9 @@ from vdstudy.excitation import TrackRoad
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 
-# The quarter car with its suspension 90 % softer cannot carry its body: with exact kinematics the spring reaches
-# zero length (0.3 m of compression) at 0.1 × (2.45 kN + 16 kN/m × 0.3 m) = 0.73 kN < 2.45 kN, its weight.
+# The quarter car with its suspension 90 % softer cannot carry its body: the spring reaches zero length (0.3 m of
+# compression) at 0.1 × (2.45 kN + 16 kN/m × 0.3 m) = 0.73 kN < 2.45 kN, its weight. Settled, the body would sink
+# through the wheel; the statics reject that balance of forces.
 FAILING = "suspension_stiffness-0.9"
 STUDY = {
     "name": "soft_quarter_car",
@@ -92,8 +93,10 @@ def test_a_failing_case_does_not_stop_the_others_and_the_report_lists_it(study):
         "suspension_damping+0.9": "complete",
         "suspension_damping-0.9": "complete",
     }
-    assert records[FAILING]["reason"].startswith("no static equilibrium found")
+    assert records[FAILING]["reason"].startswith(
+        "no physical static equilibrium: force element 'suspension' would be compressed by"
+    )
     assert FAILING not in set(pd.read_csv(results / "extremes.csv")["case"])
     report = (results / "report.html").read_text()
-    assert FAILING in report and "no static equilibrium found" in report
+    assert FAILING in report and "no physical static equilibrium" in report
     assert FAILING in (folder / "results/index.html").read_text()

@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 from tests.conftest import ROOT, one_dof
 from vdstudy.analysis.modal import modes
 from vdstudy.excitation import obstacle_height
-from vdstudy.model.statics import SETTLED, solve_static_equilibrium
+from vdstudy.model.statics import SETTLED, StaticEquilibriumError, solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 from vdstudy.schema import load_vehicle
@@ -50,6 +50,17 @@ def test_static_equilibrium_with_a_scaled_preloaded_spring(write_yaml, factor):
     assert -equilibrium.q[1] == pytest.approx((MS + MU) * G / KT, rel=1e-9)
     assert equilibrium.q[0] - equilibrium.q[1] == pytest.approx(extension, rel=1e-7)
     assert equilibrium.method == SETTLED
+
+
+@pytest.mark.parametrize("kinematics", ["linearized", "exact"])
+def test_a_spring_too_soft_for_its_load_has_no_physical_equilibrium(write_yaml, kinematics):
+    """×0.1 the suspension carries at most 0.73 kN before it reaches zero length; the body weighs 2.45 kN."""
+    vehicle = scaled_vehicle(quarter_car(write_yaml), {"suspension_stiffness": 0.1})
+    with pytest.raises(
+        StaticEquilibriumError,
+        match="force element 'suspension' would be compressed by .* through its whole length of 300.0 mm",
+    ):
+        solve_static_equilibrium(build_system(vehicle, kinematics=kinematics))
 
 
 def test_undamped_natural_frequencies_match_the_two_dof_eigenvalues(write_yaml):

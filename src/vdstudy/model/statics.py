@@ -19,8 +19,9 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
+from vdstudy.model.kinematics import KINEMATICS, element_measures
 from vdstudy.model.system import VehicleSystem
-from vdstudy.schema.vehicle import AppliedLoad
+from vdstudy.schema.vehicle import AppliedLoad, TwoPointElement
 
 # hybr first; Levenberg-Marquardt where hybr stalls at a just-touching tire (a kink of its law); options per nq
 ROOT_FINDERS = {
@@ -96,7 +97,29 @@ def solve_static_equilibrium(
             f"no static equilibrium found: largest residual generalized force {residual:.3g} N after "
             f"{solution.nfev} evaluations ({solution.message}); check the supports (tires, springs) and preloads"
         )
+    check_lengths(system, start + solution.x)
     return Equilibrium(q=start + solution.x, residual=residual, iterations=int(solution.nfev), method=method)
+
+
+def check_lengths(system: VehicleSystem, q: np.ndarray) -> None:
+    """Raise StaticEquilibriumError if a two-point element is compressed to zero length or through it at q: the
+    balance of forces found there is not a state the vehicle can be in (e.g. a spring too soft for its load).
+
+    Judged on the span's projection on the element's design direction (linearized kinematics), which an element
+    turned inside out makes negative also where its exact length, a distance, is positive again."""
+    measures = element_measures(system.vehicle, system.plant_model)
+    deflection = KINEMATICS["linearized"](measures, system.plant_model).q_rows @ q
+    for element, s in zip(system.vehicle.force_elements, deflection, strict=True):
+        if not isinstance(element, TwoPointElement):
+            continue
+        span = np.subtract(element.b.point, element.a.point)
+        direction = np.asarray(element.direction if element.direction is not None else span, dtype=float)
+        length = float(span @ direction) / np.linalg.norm(direction)  # along the element, design configuration
+        if length > 1e-9 and length + s <= 0.0:
+            raise StaticEquilibriumError(
+                f"no physical static equilibrium: force element {element.name!r} would be compressed by "
+                f"{-s * 1e3:.1f} mm, through its whole length of {length * 1e3:.1f} mm; it cannot carry its load"
+            )
 
 
 def settle(system: VehicleSystem, context, start: np.ndarray, seconds: float = 3.0, damping: float = 5.0) -> np.ndarray:

@@ -125,7 +125,7 @@ class Attachment(Strict):
     point: Position
 
 
-class _TwoPointElement(Strict):
+class TwoPointElement(Strict):
     """Acts between point `a` and point `b` along `direction` (default: the line a → b in the design).
 
     Deflection = change of the distance along the direction, positive in extension (rebound).
@@ -146,17 +146,17 @@ class _TwoPointElement(Strict):
         return self
 
 
-class Spring(_TwoPointElement):
+class Spring(TwoPointElement):
     kind: Literal["spring"]
     stiffness: SpringLaw
 
 
-class Damper(_TwoPointElement):
+class Damper(TwoPointElement):
     kind: Literal["damper"]
     damping: DamperLaw
 
 
-class SpringDamper(_TwoPointElement):
+class SpringDamper(TwoPointElement):
     """Spring and damper in parallel."""
 
     kind: Literal["spring_damper"]
@@ -193,7 +193,7 @@ class JointSpring(Strict):
     source: str | None = None
 
 
-class BushingInSeriesWithDamper(_TwoPointElement):
+class BushingInSeriesWithDamper(TwoPointElement):
     """A damper whose mounts are rubber bushings: bushing and damper in series, without an auxiliary mass.
 
     The damper's own deflection is a first-order state z of the force system: the bushing deforms by s − z,
