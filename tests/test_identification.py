@@ -67,10 +67,10 @@ def measured(write_yaml, tmp_path) -> pd.DataFrame:
     return table.pivot(index=["obstacle", "value"], columns="channel", values="mm").reset_index()
 
 
-def run_identification(write_yaml, tmp_path, table: pd.DataFrame, **targets) -> pd.DataFrame:
+def run_identification(write_yaml, tmp_path, table: pd.DataFrame, workers: int = 2, **targets) -> pd.DataFrame:
     table.to_csv(tmp_path / "targets.csv", index=False)
     study = quarter_car_study(write_yaml, "identification", identification=identification_block(**targets))
-    identify(study, tmp_path / "results", workers=2)
+    identify(study, tmp_path / "results", workers=workers)
     return pd.read_csv(tmp_path / "results/identification.csv").set_index("group")
 
 
@@ -86,6 +86,18 @@ def test_recovers_known_parameters_without_noise(write_yaml, tmp_path, measured)
     assert history["best_cost"].is_monotonic_decreasing and history["cost"].iloc[-1] < history["cost"].iloc[0]
     summary = json.loads((tmp_path / "results/identification.json").read_text())["stages"][0]
     assert summary["degrees_of_freedom"] == 6 and summary["cost_identified"] < 1e-3 * summary["cost_initial"]
+
+
+def test_speculative_jacobians_change_the_rounds_not_the_result(write_yaml, tmp_path, measured):
+    """With 3 workers for 2 factors every trial point is simulated with its Jacobian columns."""
+    two = run_identification(write_yaml, tmp_path, measured, workers=2)
+    (tmp_path / "results").rename(tmp_path / "two")  # and its cache with it
+    three = run_identification(write_yaml, tmp_path, measured, workers=3)
+    assert three.equals(two)
+    summaries = [json.loads((tmp_path / n / "identification.json").read_text()) for n in ("two", "results")]
+    plain, speculative = (s["stages"][0] for s in summaries)
+    assert speculative["point_evaluations"] == plain["point_evaluations"]
+    assert speculative["simulations"] >= plain["simulations"]  # the columns of rejected trial points are wasted
 
 
 def test_noisy_measurement_is_recovered_within_the_reported_confidence(write_yaml, tmp_path, measured):

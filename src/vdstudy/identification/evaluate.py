@@ -59,6 +59,7 @@ class StageEvaluator:
     fixed_scales: dict[str, float]  # factors identified by earlier stages
     targets: pd.DataFrame
     pool: Executor
+    workers: int  # of the pool
     cache: Path
     log: list[dict]  # one entry per evaluation: purpose, factors, wall time, whether it was cached
 

@@ -4,7 +4,9 @@ Residual of target i: r_i = (model_i − measured_i) / s_i with s_i = 1 (in the 
 |measured_i| (`relative`). scipy's trust-region reflective method minimises ½ Σ r_i² within the bounds; the
 Jacobian is a forward difference whose columns are simulated in parallel. At the estimate, the residual variance
 σ² = Σ r_i² / (m − n) and the covariance σ² (JᵀJ)⁻¹ give standard errors, t-based confidence intervals and
-correlations (approximate: linearised, and conditional on the parameters sitting on a bound).
+correlations (approximate: linearised, and conditional on the parameters sitting on a bound). With more workers
+than factors, every trial point is simulated together with its Jacobian columns (speculatively: they are used if
+the point is accepted), so an iteration takes one round of simulations instead of two.
 """
 
 from __future__ import annotations
@@ -46,18 +48,24 @@ def fit_stage(evaluator: StageEvaluator, relative_step: float, max_evaluations: 
     def residuals_from(values: np.ndarray) -> np.ndarray:
         return ((values - measured) / scale)[fitted]
 
+    def shifted(x: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Forward-difference steps (backward at an upper bound) and the shifted factor sets."""
+        steps = relative_step * np.maximum(np.abs(x), 1e-3)
+        steps = np.where(x + steps > upper, -steps, steps)
+        return steps, [x + np.eye(x.size)[j] * steps[j] for j in range(x.size)]
+
     def residuals(x: np.ndarray) -> np.ndarray:
-        r = residuals_from(evaluator.values([x], "point")[0])
+        # with a worker to spare for every column, the Jacobian at x is simulated with x, in case x is accepted
+        speculative = shifted(x)[1] if evaluator.workers > x.size else []
+        r = residuals_from(evaluator.values([x, *speculative], "point")[0])
         history.append({"evaluation": len(history) + 1, "cost": 0.5 * float(r @ r), "factors": x.copy()})
         return r
 
     def jacobian(x: np.ndarray) -> np.ndarray:
-        steps = relative_step * np.maximum(np.abs(x), 1e-3)
-        steps = np.where(x + steps > upper, -steps, steps)  # backward at an upper bound
-        shifted = [x + np.eye(x.size)[j] * steps[j] for j in range(x.size)]
-        r0 = residuals_from(evaluator.values([x], "point (cached)")[0])
-        columns = evaluator.values(shifted, "jacobian")
-        return np.column_stack([(residuals_from(v) - r0) / h for v, h in zip(columns, steps, strict=True)])
+        steps, columns = shifted(x)
+        r0 = residuals_from(evaluator.values([x], "point")[0])
+        values = evaluator.values(columns, "jacobian")
+        return np.column_stack([(residuals_from(v) - r0) / h for v, h in zip(values, steps, strict=True)])
 
     result = least_squares(
         residuals,

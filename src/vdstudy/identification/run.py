@@ -45,7 +45,14 @@ def identify(study: Path, results: Path, workers: int) -> None:
     with ProcessPoolExecutor(workers) as pool:
         for k, stage in enumerate(settings.stages):
             evaluator = StageEvaluator(
-                plan, stage, dict(fixed), stage_targets(plan, k), pool, results / "identification" / "evaluations", []
+                plan,
+                stage,
+                dict(fixed),
+                stage_targets(plan, k),
+                pool,
+                workers,
+                results / "identification" / "evaluations",
+                [],
             )
             try:
                 rows, stage_summary, identified = _fit_and_tabulate(plan, evaluator)
