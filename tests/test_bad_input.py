@@ -669,6 +669,16 @@ def test_direction_with_a_component_that_is_not_a_number(tmp_path):
     )
 
 
+def test_direction_with_huge_components_is_normalized_or_refused():
+    from vdstudy.schema.quantities import _direction
+
+    assert _direction([1.3407807929942597e154, 0, 1]) == pytest.approx((1.0, 0.0, 0.0))  # found by the fuzz test
+    with pytest.raises(ValueError, match="non-zero vector of finite length"):
+        _direction([1.7e308, 1.7e308, 0])
+    with pytest.raises(ValueError, match="non-zero vector of finite length"):
+        _direction([0, 0, 0])
+
+
 def test_key_with_a_colon_is_quoted(tmp_path):
     data = _vehicle()
     data["bodies"][0]["mass: kg"] = "1 kg"

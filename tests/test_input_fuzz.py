@@ -133,7 +133,15 @@ def folder(tmp_path_factory) -> Path:
     return folder
 
 
-FUZZ = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None)
+# The same 300 mutations every run (derandomized): a CI run must not fail on what another run did not draw. To
+# hunt for new holes, set derandomize=False and raise max_examples.
+FUZZ = settings(
+    max_examples=300,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+    database=None,
+    derandomize=True,
+)
 
 
 def test_the_unmutated_files_load(folder):

@@ -64,9 +64,9 @@ def _direction(value):
     numbers = isinstance(value, list | tuple) and all(type(c) in (int, float) and math.isfinite(c) for c in value)
     if not numbers or len(value) != 3:
         raise ValueError(f"expected a direction [x, y, z] of three numbers, got {value!r}")
-    norm = sum(float(c) ** 2 for c in value) ** 0.5
-    if norm == 0:
-        raise ValueError("a direction must not be the zero vector")
+    norm = math.hypot(*(float(c) for c in value))  # no overflow of the squares of huge components
+    if norm == 0 or not math.isfinite(norm):
+        raise ValueError(f"a direction must be a non-zero vector of finite length, got {value!r}")
     return tuple(float(c) / norm for c in value)
 
 
