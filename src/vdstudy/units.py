@@ -72,3 +72,8 @@ def to_si(text: str | float | int, dimension: str) -> float:
 def unit_scale(unit: str, dimension: str) -> float:
     """SI value of one ``unit`` (e.g. 'mm' → 0.001), checked against ``dimension``."""
     return to_si(f"1 {unit}", dimension)
+
+
+def si_factor(unit: str) -> float:
+    """SI value of one ``unit`` of any dimension (e.g. 'kN m/rad' → 1000.0); see unit_scale to check one."""
+    return float(_parse(f"1 {unit}").to_base_units().magnitude)

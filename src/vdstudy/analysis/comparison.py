@@ -6,24 +6,15 @@ obstacle k is the window obstacle_k.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 
 from vdstudy.analysis.sensitivity import verdict
+from vdstudy.extremes_table import read_extremes_table
 from vdstudy.plan import StudyPlan
 
 COLUMNS = ["source", "channel", "window", "extreme", "unit", "value", "measured", "difference"]
 EXTREMES = ("min", "max")
-
-
-def read_reference_table(path: Path) -> pd.DataFrame:
-    """A reference table as tidy rows: channel, window, extreme, measured."""
-    table = pd.read_csv(path, comment="#")
-    long = table.melt(id_vars=["obstacle", "value"], var_name="channel", value_name="measured")
-    long["window"] = "obstacle_" + long["obstacle"].astype(str)
-    return long.rename(columns={"value": "extreme"})[["channel", "window", "extreme", "measured"]]
 
 
 def comparison(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
@@ -35,7 +26,7 @@ def comparison(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
     ours = ours.rename(columns={"case": "source"})
     if plan.loaded.reference_path is not None:
         ours = ours.merge(
-            read_reference_table(plan.loaded.reference_path), on=["channel", "window", "extreme"], how="left"
+            read_extremes_table(plan.loaded.reference_path), on=["channel", "window", "extreme"], how="left"
         )
     else:
         ours["measured"] = np.nan

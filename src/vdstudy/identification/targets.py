@@ -7,10 +7,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from vdstudy.extremes_table import read_extremes_table
 from vdstudy.schema import InputError
 from vdstudy.schema.identification import Stage, TargetSelection
 from vdstudy.schema.vehicle import Vehicle, channel_dimension
-from vdstudy.units import DIMENSIONS, REGISTRY, UnitError, unit_scale
+from vdstudy.units import DIMENSIONS, REGISTRY, UnitError, si_factor, unit_scale
 
 COLUMNS = ["target", "set", "channel", "window", "extreme", "column", "unit", "measured", "to_target", "load"]
 
@@ -62,27 +63,25 @@ def _extremes_targets(table, file, where, targets, vehicle, windows) -> list[dic
     missing = {"obstacle", "value"} - set(table.columns)
     if missing:
         raise InputError(f"{file}: an extremes table needs the columns obstacle and value; missing {sorted(missing)}")
-    rows = []
-    for channel in table.columns.drop(["obstacle", "value"]):
-        to_target = _conversion(where + ".unit", targets.unit, vehicle, channel, None)
-        for _, cell in table.iterrows():
-            if cell["value"] not in ("min", "max"):
-                raise InputError(f"{file}: column value: {cell['value']!r} is neither min nor max")
-            window = f"obstacle_{cell['obstacle']}"
-            rows.append(
-                {
-                    "target": f"{window}.{channel}.{cell['value']}",
-                    "channel": channel,
-                    "window": window,
-                    "extreme": cell["value"],
-                    "column": channel,
-                    "unit": targets.unit,
-                    "measured": float(cell[channel]),
-                    "to_target": to_target,
-                    "load": np.nan,
-                }
-            )
-    return rows
+    wrong = sorted(set(table["value"]) - {"min", "max"})
+    if wrong:
+        raise InputError(f"{file}: column value: {wrong[0]!r} is neither min nor max")
+    cells = read_extremes_table(file)
+    conversions = {c: _conversion(where + ".unit", targets.unit, vehicle, c, None) for c in cells["channel"].unique()}
+    return [
+        {
+            "target": f"{cell.window}.{cell.channel}.{cell.extreme}",
+            "channel": cell.channel,
+            "window": cell.window,
+            "extreme": cell.extreme,
+            "column": cell.channel,
+            "unit": targets.unit,
+            "measured": float(cell.measured),
+            "to_target": conversions[cell.channel],
+            "load": np.nan,
+        }
+        for cell in cells.itertuples()
+    ]
 
 
 def _column_targets(table, file, where, targets, vehicle, windows) -> list[dict]:
@@ -120,16 +119,9 @@ def _column_targets(table, file, where, targets, vehicle, windows) -> list[dict]
 
 def _load_si(key: str, spec, row) -> float:
     try:
-        return float(row[spec.load.column]) * _si(spec.load.unit)
+        return float(row[spec.load.column]) * si_factor(spec.load.unit)
     except UnitError as exc:
         raise InputError(f"{key}.load.unit: {exc}") from None
-
-
-def _si(unit: str) -> float:
-    try:
-        return float(REGISTRY.Quantity(1.0, unit).to_base_units().magnitude)
-    except Exception as exc:  # pint raises several unrelated exception types
-        raise UnitError(f"cannot parse the unit {unit!r} ({exc})") from None
 
 
 def _conversion(key: str, unit: str, vehicle: Vehicle, channel: str, load) -> float:
@@ -149,7 +141,7 @@ def _conversion(key: str, unit: str, vehicle: Vehicle, channel: str, load) -> fl
         raise InputError(f"{key}: {exc}") from None
     except Exception as exc:  # pint's parse errors
         raise InputError(f"{key}: cannot parse the unit {unit!r} ({exc})") from None
-    return 1.0 / _si(unit)
+    return 1.0 / si_factor(unit)
 
 
 def model_values(targets: pd.DataFrame, extremes: pd.DataFrame, vehicle: Vehicle) -> np.ndarray:

@@ -107,8 +107,10 @@ def check_lengths(system: VehicleSystem, q: np.ndarray) -> None:
 
     Judged on the span's projection on the element's design direction (linearized kinematics), which an element
     turned inside out makes negative also where its exact length, a distance, is positive again."""
-    measures = element_measures(system.vehicle, system.plant_model)
-    deflection = KINEMATICS["linearized"](measures, system.plant_model).q_rows @ q
+    kinematics = system.forces.kinematics
+    if system.kinematics != "linearized":
+        kinematics = KINEMATICS["linearized"](element_measures(system.vehicle, system.plant_model), system.plant_model)
+    deflection = kinematics.q_rows @ q
     for element, s in zip(system.vehicle.force_elements, deflection, strict=True):
         if not isinstance(element, TwoPointElement):
             continue

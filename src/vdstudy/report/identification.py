@@ -10,7 +10,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from vdstudy.plan import StudyPlan
+from vdstudy.plan import StudyPlan, group_rate
 
 NAMES = dict.fromkeys(("stage", "parameter", "other", "target", "column", "channel", "window"), str)  # never numbers
 
@@ -79,12 +79,15 @@ RATE_UNITS = {"Spring": "kN/m", "Damper": "kN s/m", "TorsionalSpring": "kN m/rad
 
 def identified_rate(vehicle, parameter, factor: float) -> str:
     """The identified rate of a parameter group of linear laws of one common rate, e.g. '3190 kN/m'; else ''."""
-    group = next(g for g in vehicle.parameter_groups if g.name == parameter.group)
-    laws = [getattr(vehicle.element(m.element), m.law) for m in group.members]
-    if parameter.part != "whole" or any(law.kind != "linear" for law in laws) or len({law.rate for law in laws}) > 1:
+    if parameter.part != "whole":
         return ""
-    unit = RATE_UNITS[type(laws[0]).__name__.removesuffix("Linear")]
-    return f"{laws[0].rate * factor / 1e3:.4g} {unit} (from {laws[0].rate / 1e3:.4g})"
+    try:
+        rate = group_rate(vehicle, parameter.group)
+    except ValueError:  # not linear laws of one common rate
+        return ""
+    member = next(g for g in vehicle.parameter_groups if g.name == parameter.group).members[0]
+    unit = RATE_UNITS[type(getattr(vehicle.element(member.element), member.law)).__name__.removesuffix("Linear")]
+    return f"{rate * factor / 1e3:.4g} {unit} (from {rate / 1e3:.4g})"
 
 
 def agreement_by_set(targets: pd.DataFrame) -> list[dict]:
