@@ -10,15 +10,14 @@ from __future__ import annotations
 import argparse
 import json
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import pandas as pd
 import yaml
+from run import ROOT, SNAKEMAKE  # bench/run.py: the workflow with the local profile
 
-ROOT = Path(__file__).resolve().parents[1]
 CORES = 2
 
 
@@ -41,13 +40,7 @@ def without_checks(study: Path, name: str, folder: Path, drop: tuple[str, ...] =
 def timed_run(study: Path, name: str, analysis: str, folder: Path) -> dict:
     """Wall time of the study up to its analysis file, and its simulate jobs' times (benchmark files)."""
     command = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "--snakefile",
-        str(ROOT / "Snakefile"),
-        "--profile",
-        str(ROOT / "profiles/local"),
+        *SNAKEMAKE,
         "--cores",
         str(CORES),
         "--config",

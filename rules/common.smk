@@ -86,4 +86,8 @@ def get_analysis_outputs(wildcards):
 # An identification study has no planned cases, hence no extremes table.
 def get_extremes(wildcards):
     plan = PLANS[wildcards.study]
-    return [] if plan.loaded.study.kind == "identification" else [f"results/{plan.name}/extremes.csv"]
+    return (
+        []
+        if plan.loaded.study.kind == "identification"
+        else [f"results/{plan.name}/extremes.csv"]
+    )

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from tests.conftest import ROOT, one_dof
+from tests.workflow import SNAKEMAKE
 from vdstudy.analysis.critical_damping import critical_damping_table, from_free_oscillation
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.plan import make_plan
@@ -63,17 +63,7 @@ def test_the_sweep_says_when_it_does_not_reach_an_aperiodic_case():
 
 def test_the_workflow_reports_table_2(tmp_path):
     study = ROOT / "tests/fixtures/one_dof_critical_damping.yaml"
-    command = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "--snakefile",
-        str(ROOT / "Snakefile"),
-        "--cores",
-        "2",
-        "--config",
-        f"studies={study}",
-    ]
+    command = [*SNAKEMAKE, "--cores", "2", "--config", f"studies={study}"]
     result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stdout + result.stderr
     out = tmp_path / "results/one_dof_critical_damping"
