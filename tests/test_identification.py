@@ -276,3 +276,17 @@ def test_a_failing_simulation_is_recorded_and_reported_not_dropped(write_yaml, t
     write_summary(make_plan(study), results / "summary.json")
     render_index(tmp_path / "results", tmp_path / "results/index.html")
     assert "1 failed" in (tmp_path / "results/index.html").read_text()
+
+
+def test_trolleybus_rebound_fit_improves_the_held_out_obstacle(tmp_path):
+    """The 2005 paper's next step: softer rebound fitted on obstacles 1-2 also agrees better on obstacle 3, and
+    over all 24 values better than the paper's own models (MAE 9.8-11.6 mm)."""
+    identify(ROOT / "studies/trolleybus_43kmh_rear_damper_identification.yaml", tmp_path, workers=2)
+    targets = pd.read_csv(tmp_path / "identification_targets.csv")
+    mae = targets.groupby("set")[["difference_initial", "difference_identified"]].agg(lambda d: d.abs().mean())
+    assert set(targets.loc[targets["set"] == "validate", "window"]) == {"obstacle_3"}
+    assert mae.loc["validate", "difference_identified"] < 0.8 * mae.loc["validate", "difference_initial"]
+    assert targets["difference_identified"].abs().mean() < 9.8
+    parameters = pd.read_csv(tmp_path / "identification.csv").set_index("parameter")
+    assert (parameters["identified"] < 1.0).all()  # less steep rebound, front and rear
+    assert (targets["identified_tight"] - targets["identified"]).abs().max() < 0.1  # mm: above the numerical noise
