@@ -17,8 +17,9 @@ from vdstudy.model.channels import channel_values
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
+from vdstudy.scaling import scaled_vehicle
 from vdstudy.schema import load_vehicle
-from vdstudy.simulate import run_case, scaled_vehicle
+from vdstudy.simulate import run_case
 from vdstudy.static_load import static_load_run
 
 BOGIE = ROOT / "vehicles/bogie_18-9945_plan.yaml"

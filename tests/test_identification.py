@@ -16,8 +16,9 @@ from vdstudy.identification.fit import estimate_statistics
 from vdstudy.identification.run import identify
 from vdstudy.plan import Case, make_plan
 from vdstudy.report.render import render_report
+from vdstudy.scaling import scaled_vehicle
 from vdstudy.schema import InputError
-from vdstudy.simulate import run_case, scaled_vehicle
+from vdstudy.simulate import run_case
 
 TRUTH = {"tire_stiffness": 1.15, "suspension_damping": 0.8}
 CHANNELS = ["suspension_deflection", "body_displacement"]

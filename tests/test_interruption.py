@@ -1,6 +1,6 @@
 """A study killed with SIGKILL while cases run resumes with the documented command to the uninterrupted results.
 
-Every result file is written under a temporary name and renamed (`vdstudy.simulate.atomic_write`), so a killed
+Every result file is written under a temporary name and renamed (`vdstudy.files.atomic_write`), so a killed
 job never leaves a half-written file under its final name; Snakemake marks the killed jobs incomplete, and
 `--rerun-incomplete` reruns them (README.md, docs/cluster.md).
 """
@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 
 from tests.workflow import LOCAL, RESULTS, csv_results, snakemake, snakemake_command, study_folder
-from vdstudy.simulate import atomic_write
+from vdstudy.files import atomic_write
 
 
 def _wait_for(condition, process, timeout: float = 120) -> None:
@@ -61,7 +61,7 @@ def test_a_run_killed_while_cases_run_resumes_to_the_same_results(local_run, tmp
 KILLED_WRITER = """
 import os, signal, sys
 from pathlib import Path
-from vdstudy.simulate import atomic_write
+from vdstudy.files import atomic_write
 
 def half_then_killed(path):
     path.write_text("half of a file")

@@ -13,9 +13,10 @@ from vdstudy.excitation import obstacle_height
 from vdstudy.model.statics import SETTLED, StaticEquilibriumError, solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
+from vdstudy.scaling import scaled_vehicle
 from vdstudy.schema import load_vehicle
 from vdstudy.schema.study import Solver
-from vdstudy.simulate import integrate, run_case, scaled_vehicle
+from vdstudy.simulate import integrate, run_case
 
 G = 9.81
 MS, MU, KS, CS, KT, CT = 250.0, 35.0, 16e3, 1.2e3, 180e3, 100.0  # vehicles/quarter_car.yaml

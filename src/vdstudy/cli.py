@@ -34,8 +34,8 @@ def _simulate(args) -> int:
 
 def _extremes(args) -> int:
     from vdstudy.analysis.extremes import study_extremes
+    from vdstudy.files import atomic_write
     from vdstudy.plan import make_plan
-    from vdstudy.simulate import atomic_write
 
     plan = make_plan(args.study)
     cases = Path(args.results) / "cases"
@@ -48,8 +48,8 @@ def _extremes(args) -> int:
 
 def _analyse(args) -> int:
     from vdstudy.analysis import ANALYSES
+    from vdstudy.files import atomic_write
     from vdstudy.plan import make_plan
-    from vdstudy.simulate import atomic_write
 
     plan = make_plan(args.study)
     results = Path(args.results)

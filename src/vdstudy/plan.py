@@ -9,6 +9,7 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from vdstudy.identification.targets import read_targets
+from vdstudy.scaling import group_rate
 from vdstudy.schema import load_study
 from vdstudy.schema.loader import LoadedStudy
 from vdstudy.schema.vehicle import TireContact, Vehicle
@@ -203,15 +204,6 @@ def axis_values(axis, loaded: LoadedStudy) -> list[tuple[float, float, float]]:
     unit = unit_scale(axis.unit, dimension)
     rate = group_rate(loaded.vehicle, axis.group) if axis.kind == "damping_rate" else 1.0
     return [(to_si(v, dimension), to_si(v, dimension) / unit, to_si(v, dimension) / rate) for v in axis.values]
-
-
-def group_rate(vehicle, group: str) -> float:
-    """The common linear rate [SI] of a parameter group's laws (a sweep sets it by scaling)."""
-    members = next(g for g in vehicle.parameter_groups if g.name == group).members
-    rates = {getattr(vehicle.element(m.element), m.law).model_dump().get("rate") for m in members}
-    if len(rates) != 1 or None in rates:
-        raise ValueError(f"parameter group {group!r}: a damping_rate axis needs linear laws of one common rate")
-    return rates.pop()
 
 
 def critical_damping_name(loading: str, mode: str, scale: float) -> str:

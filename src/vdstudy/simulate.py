@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import resource
 import time
 from dataclasses import asdict
@@ -14,35 +13,16 @@ import pandas as pd
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 
 from vdstudy.excitation import road_of
+from vdstudy.files import atomic_write
 from vdstudy.model.channels import channel_values, tire_lift_off
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import Case, StudyPlan
+from vdstudy.scaling import scaled_vehicle
 from vdstudy.schema.loader import LoadedStudy, initial_offsets
 from vdstudy.schema.study import Solver
 from vdstudy.schema.vehicle import Vehicle
 from vdstudy.static_load import static_load_run
-
-SIDE_SEPARATOR = "@"  # in case scales: 'Sha_rear@rebound' scales the rebound side of the group's laws
-
-
-def scaled_vehicle(vehicle: Vehicle, scales: dict[str, float]) -> Vehicle:
-    """The vehicle with the force laws of the named parameter groups multiplied by their factors.
-
-    A key 'group@rebound' or 'group@compression' scales only that side of the group's laws.
-    """
-    if not scales:
-        return vehicle
-    elements = {e.name: e for e in vehicle.force_elements}
-    groups = {g.name: g for g in vehicle.parameter_groups}
-    for key, factor in scales.items():
-        group_name, _, part = key.partition(SIDE_SEPARATOR)
-        for member in groups[group_name].members:
-            element = elements[member.element]
-            law = getattr(element, member.law)
-            law = law.scaled_side(factor, part) if part else law.scaled(factor)
-            elements[member.element] = element.model_copy(update={member.law: law})
-    return vehicle.model_copy(update={"force_elements": tuple(elements[e.name] for e in vehicle.force_elements)})
 
 
 def offset_vector(system: VehicleSystem, loaded: LoadedStudy, offsets) -> np.ndarray:
@@ -173,17 +153,6 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
 def _channel_info(vehicle: Vehicle, name: str) -> dict:
     channel = vehicle.channel(name)
     return {"unit": channel.unit, "label": channel.label or name, "kind": channel.kind}
-
-
-def atomic_write(path: Path, write) -> None:
-    """Write through a temporary file in the same folder, then rename: never a half-written `path`."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        write(temporary)
-        os.replace(temporary, path)
-    finally:
-        temporary.unlink(missing_ok=True)
 
 
 def write_case(histories: pd.DataFrame, record: dict, parquet: Path, record_path: Path) -> None:

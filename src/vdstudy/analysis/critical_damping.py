@@ -22,8 +22,8 @@ from vdstudy.model.kinematics import KINEMATICS
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan, critical_damping_name
+from vdstudy.scaling import scaled_vehicle, total_damping
 from vdstudy.schema.vehicle import ElementChannel, Vehicle
-from vdstudy.simulate import scaled_vehicle
 
 COLUMNS = [
     "loading",
@@ -38,18 +38,6 @@ COLUMNS = [
     "note",
 ]
 PARTICIPATION = 0.2  # smallest share of a complex pair's motion in the mode's channel for it to be that mode
-
-
-def total_damping(vehicle: Vehicle, group: str) -> float:
-    """Sum of the linear damping rates [N s/m] of the group's members (at scale 1)."""
-    members = next(g for g in vehicle.parameter_groups if g.name == group).members
-    total = 0.0
-    for member in members:
-        law = getattr(vehicle.element(member.element), member.law)
-        if law.kind != "linear":
-            raise ValueError(f"critical damping needs linear damper laws; {member.element!r} has a {law.kind} law")
-        total += law.rate
-    return total
 
 
 def overshoot_ratio(rows: pd.DataFrame) -> tuple[float, str]:

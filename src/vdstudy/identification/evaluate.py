@@ -17,10 +17,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from vdstudy.files import atomic_write
 from vdstudy.identification.targets import model_values
 from vdstudy.plan import Case, StudyPlan, make_plan
+from vdstudy.scaling import SIDE_SEPARATOR
 from vdstudy.schema.identification import Stage
-from vdstudy.simulate import SIDE_SEPARATOR, atomic_write
 
 
 class EvaluationError(RuntimeError):

@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from vdstudy.files import atomic_write
 from vdstudy.identification.evaluate import EvaluationError, StageEvaluator, scale_key
 from vdstudy.identification.fit import confidence_half_width, fit_stage
 from vdstudy.plan import make_plan, stage_targets
-from vdstudy.simulate import atomic_write
 
 COLUMNS = {
     "parameters": ["stage", "parameter", "group", "part", "initial", "identified", "lower", "upper", "std_error"]

@@ -10,7 +10,8 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from vdstudy.plan import StudyPlan, group_rate
+from vdstudy.plan import StudyPlan
+from vdstudy.scaling import group_rate
 
 NAMES = dict.fromkeys(("stage", "parameter", "other", "target", "column", "channel", "window"), str)  # never numbers
 

@@ -13,10 +13,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from vdstudy.files import atomic_write
 from vdstudy.report.provenance import version
 from vdstudy.report.render import environment, stylesheet
 from vdstudy.report.summary import SUMMARY, read_summary
-from vdstudy.simulate import atomic_write
 
 FORMATS = {"HTML": "report.html", "PDF": "report.pdf"}
 

@@ -6,7 +6,7 @@ import logging
 import re
 from pathlib import Path
 
-from vdstudy.simulate import atomic_write
+from vdstudy.files import atomic_write
 
 # WeasyPrint's HTML cascade warns about the SVG presentation properties of inline figures (stroke, fill, ...),
 # which its SVG renderer then applies: noise that would hide real warnings in the report's log.

@@ -10,8 +10,8 @@ import pandas as pd
 from jinja2 import Environment, FileSystemLoader, StrictUndefined
 from markupsafe import Markup
 
-from vdstudy.analysis.critical_damping import total_damping
 from vdstudy.analysis.extremes import COLUMNS
+from vdstudy.files import atomic_write
 from vdstudy.plan import StudyPlan, make_plan
 from vdstudy.report.critical_damping import oscillograms, table2_rows
 from vdstudy.report.figures import svg_text, time_histories
@@ -30,7 +30,7 @@ from vdstudy.report.tables import (
     read_reference,
 )
 from vdstudy.report.variants import variants_sections
-from vdstudy.simulate import atomic_write
+from vdstudy.scaling import total_damping
 
 REPORTS = Path(__file__).resolve().parents[3] / "reports"
 FREE_WINDOW = "extremes are taken over the whole free oscillation"

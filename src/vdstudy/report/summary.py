@@ -5,8 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from vdstudy.files import atomic_write
 from vdstudy.plan import StudyPlan
-from vdstudy.simulate import atomic_write
 
 SUMMARY = "summary.json"
 
