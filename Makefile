@@ -33,12 +33,13 @@ bench: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench scripts
+	$(BIN)/lint-imports
 	$(BIN)/ruff format --check src tests bench scripts
 	$(BIN)/snakefmt --check Snakefile rules
 	$(BIN)/snakemake --lint --cores 1
 
 schemas: $(STAMP)
-	$(BIN)/python -m vdstudy.schema.export schemas
+	$(BIN)/python -m vdstudy.json_schemas schemas
 
 # Install the missing ones of the Debian packages in PACKAGES (as root, with apt-get), else say what is missing.
 system-packages:

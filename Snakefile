@@ -10,7 +10,7 @@ min_version("9.0")
 include: "rules/common.smk"
 include: "rules/simulate.smk"
 include: "rules/analyse.smk"
-include: "rules/identify.smk"
+include: "rules/drive.smk"
 include: "rules/report.smk"
 
 

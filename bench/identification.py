@@ -20,7 +20,7 @@ STUDY = ROOT / "studies/trolleybus_43kmh_rear_damper_identification.yaml"
 
 def fit_wall(workers: int) -> dict:
     """Wall time [s] of the whole identification with `workers` processes and what it simulated."""
-    from vdstudy.identification.run import identify
+    from vdstudy.kinds.identification.run import identify
 
     with tempfile.TemporaryDirectory() as folder:
         start = time.perf_counter()

@@ -48,7 +48,7 @@ def best_of(function, repeats: int) -> float:
 
 
 def derivative_costs(plan, evaluations: int = 3000) -> dict:
-    from vdstudy.excitation import TrackRoad
+    from vdstudy.excitations.obstacle_track import TrackRoad
     from vdstudy.model.statics import solve_static_equilibrium
     from vdstudy.model.system import build_system
 

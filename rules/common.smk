@@ -4,10 +4,9 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
-from vdstudy.analysis import ANALYSES
-from vdstudy.identification.outputs import IDENTIFICATION_OUTPUTS
 from vdstudy.plan import make_plan
-from vdstudy.schema import InputError
+from vdstudy.registry import registry, study_kind
+from vdstudy.schema.errors import InputError
 
 PYTHON = sys.executable
 
@@ -73,21 +72,27 @@ def get_case_histories(wildcards):
     return [f"results/{plan.name}/cases/{c.name}.parquet" for c in plan.cases]
 
 
-ANALYSIS_NAMES = sorted({Path(f).stem for files in ANALYSES.values() for f in files})
+def kind_of(plan):
+    return study_kind(plan.loaded.study.kind)
+
+
+ANALYSIS_NAMES = sorted(
+    {Path(f).stem for kind in registry().values() for f in kind.analyses}
+)
+# The kinds whose cases are decided while they run: one job per study (rules/drive.smk), by job name.
+DRIVERS = {kind.driver.job: kind for kind in registry().values() if kind.driver}
 
 
 def get_analysis_outputs(wildcards):
     plan = PLANS[wildcards.study]
-    kind = plan.loaded.study.kind
-    files = IDENTIFICATION_OUTPUTS if kind == "identification" else ANALYSES[kind]
-    return [f"results/{plan.name}/{f}" for f in files]
+    return [f"results/{plan.name}/{f}" for f in kind_of(plan).result_files]
 
 
-# An identification study has no planned cases, hence no extremes table.
+# A study whose kind drives its own cases has no planned cases, hence no extremes table.
 def get_extremes(wildcards):
     plan = PLANS[wildcards.study]
-    return (
-        []
-        if plan.loaded.study.kind == "identification"
-        else [f"results/{plan.name}/extremes.csv"]
-    )
+    return [] if kind_of(plan).driver else [f"results/{plan.name}/extremes.csv"]
+
+
+def studies_driven_by(kind):
+    return "|".join(n for n, p in PLANS.items() if kind_of(p) is kind) or "no_study"

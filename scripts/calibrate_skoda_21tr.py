@@ -16,7 +16,8 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from vdstudy.analysis.extremes import case_extremes
-from vdstudy.plan import Case, make_plan
+from vdstudy.cases import Case
+from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case
 
 STUDY = "studies/trolleybus_10kmh_baseline.yaml"

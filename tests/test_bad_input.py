@@ -13,7 +13,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from vdstudy.schema import InputError, load_study, load_vehicle
+from vdstudy.loading import load_study
+from vdstudy.schema.errors import InputError
+from vdstudy.schema.vehicle_file import load_vehicle
 
 ROOT = Path(__file__).resolve().parents[1]
 QUARTER_CAR = yaml.safe_load((ROOT / "vehicles" / "quarter_car.yaml").read_text())

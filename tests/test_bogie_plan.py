@@ -18,7 +18,7 @@ from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 from vdstudy.scaling import scaled_vehicle
-from vdstudy.schema import load_vehicle
+from vdstudy.schema.vehicle_file import load_vehicle
 from vdstudy.simulate import run_case
 from vdstudy.static_load import static_load_run
 

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from vdstudy.characteristics import LawBank
-from vdstudy.excitation import LEFT, RIGHT, TrackRoad, obstacle_height
+from vdstudy.excitations.obstacle_track import TrackRoad, obstacle_height
+from vdstudy.excitations.tracks import LEFT, RIGHT, shifted
 from vdstudy.schema.study import ObstacleTrack
 
 
@@ -53,9 +54,9 @@ def test_track_puts_each_obstacle_under_its_wheel_tracks():
     road = TrackRoad.from_track(track)
     crests = np.array([3.25, 23.25, 43.25])
     for side, expected in ((LEFT, [0.0, 0.06, 0.06]), (RIGHT, [0.06, 0.06, 0.0])):
-        z, _ = road.height_and_slope(TrackRoad.shifted(np.full(3, side), crests))
+        z, _ = road.height_and_slope(shifted(np.full(3, side), crests))
         assert z == pytest.approx(expected)
-    flat = road.height_and_slope(TrackRoad.shifted(np.array([LEFT, RIGHT]), np.array([10.0, 30.0])))
+    flat = road.height_and_slope(shifted(np.array([LEFT, RIGHT]), np.array([10.0, 30.0])))
     assert flat == (None, None)
 
 

@@ -10,8 +10,8 @@ import pytest
 
 from tests.conftest import ROOT, one_dof
 from tests.workflow import SNAKEMAKE
-from vdstudy.analysis.critical_damping import critical_damping_table, from_free_oscillation
 from vdstudy.analysis.extremes import case_extremes
+from vdstudy.kinds.critical_damping.analysis import critical_damping_table, from_free_oscillation
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case
 

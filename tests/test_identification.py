@@ -12,12 +12,13 @@ import pytest
 
 from tests.conftest import ROOT
 from vdstudy.analysis.extremes import case_extremes
-from vdstudy.identification.fit import estimate_statistics
-from vdstudy.identification.run import identify
-from vdstudy.plan import Case, make_plan
+from vdstudy.cases import Case
+from vdstudy.kinds.identification.fit import estimate_statistics
+from vdstudy.kinds.identification.run import identify
+from vdstudy.plan import make_plan
 from vdstudy.report.render import render_report
 from vdstudy.scaling import scaled_vehicle
-from vdstudy.schema import InputError
+from vdstudy.schema.errors import InputError
 from vdstudy.simulate import run_case
 
 TRUTH = {"tire_stiffness": 1.15, "suspension_damping": 0.8}
@@ -259,11 +260,11 @@ def test_a_failing_simulation_is_recorded_and_reported_not_dropped(write_yaml, t
         raise RuntimeError("the integrator failed at t = 0.5000 s")
 
     monkeypatch.setattr(vdstudy.simulate, "run_case", failing)
-    monkeypatch.setattr("vdstudy.identification.run.ProcessPoolExecutor", ThreadPoolExecutor)  # in this process
+    monkeypatch.setattr("vdstudy.kinds.identification.run.ProcessPoolExecutor", ThreadPoolExecutor)  # in this process
     measured.to_csv(tmp_path / "targets.csv", index=False)
     study = quarter_car_study(write_yaml, "identification", identification=identification_block())
     results = tmp_path / "results/identification"
-    assert main(["identify", "--study", str(study), "--results", str(results), "--workers", "1"]) == 0
+    assert main(["drive", "--study", str(study), "--results", str(results), "--workers", "1"]) == 0
     summary = json.loads((results / "identification.json").read_text())
     assert summary["status"] == "failed" and summary["stage_status"] == {"suspension": "failed"}
     assert (

@@ -16,7 +16,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.conftest import ROOT
-from vdstudy.schema import InputError, load_study, load_vehicle
+from vdstudy.loading import load_study
+from vdstudy.schema.errors import InputError
+from vdstudy.schema.vehicle_file import load_vehicle
 
 QUARTER_CAR = yaml.safe_load((ROOT / "vehicles/quarter_car.yaml").read_text())
 # the quarter car with a table law, so that file references are mutated too

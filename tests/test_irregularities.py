@@ -5,8 +5,8 @@ import pytest
 from scipy.integrate import quad
 from scipy.signal import welch
 
-from vdstudy.excitation import LEFT, RIGHT, TrackRoad
-from vdstudy.irregularities import RandomRailProfile, psd
+from vdstudy.excitations.irregularities import RandomRailProfile, psd
+from vdstudy.excitations.tracks import LEFT, RIGHT, shifted
 
 BAND = (1.5, 150.0)  # wavelengths [m]
 
@@ -16,7 +16,7 @@ def profile(psd_name="fra", profile_class=5, seed=3, length=2000.0, **options):
 
 
 def rail(road: RandomRailProfile, side: int, x: np.ndarray) -> np.ndarray:
-    return road.height_and_slope(TrackRoad.shifted(np.full(x.shape, side), x))[0]
+    return road.height_and_slope(shifted(np.full(x.shape, side), x))[0]
 
 
 @pytest.mark.parametrize(("psd_name", "profile_class"), [("fra", 6), ("fra", 4), ("iso8608", "C")])
@@ -69,7 +69,7 @@ def test_rails_are_independent_unless_the_same_profile_is_asked_for():
 def test_lookup_uses_the_track_road_convention_and_the_analytic_slope():
     road = profile(length=1000.0)
     x = np.array([-12.3, 0.0, 7.77, 999.9])
-    z, slope = road.height_and_slope(TrackRoad.shifted(np.array([LEFT, RIGHT, RIGHT, LEFT]), x))
+    z, slope = road.height_and_slope(shifted(np.array([LEFT, RIGHT, RIGHT, LEFT]), x))
     assert z.shape == slope.shape == x.shape
     left_z, _ = road.height_and_slope(x)
     right_z, _ = road.height_and_slope(x + 1.0e6)

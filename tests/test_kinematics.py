@@ -8,7 +8,7 @@ import pytest
 from tests.conftest import ROOT
 from vdstudy.model.kinematics import ExactKinematics, LinearizedKinematics, element_measures
 from vdstudy.model.plant import build_plant
-from vdstudy.schema import load_vehicle
+from vdstudy.schema.vehicle_file import load_vehicle
 
 ARM, SPRING_TOP = 0.8, (0.8, 0.0, 1.5)  # a 0.8 m arm pivoting about y at the origin; spring to a world point
 

@@ -11,7 +11,7 @@ import yaml
 
 from tests.workflow import LOCAL, ROOT, snakemake
 from vdstudy import cli, simulate
-from vdstudy.excitation import TrackRoad
+from vdstudy.excitations.obstacle_track import TrackRoad
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 

@@ -9,13 +9,13 @@ from scipy.integrate import solve_ivp
 
 from tests.conftest import ROOT, one_dof
 from vdstudy.analysis.modal import modes
-from vdstudy.excitation import obstacle_height
+from vdstudy.excitations.obstacle_track import obstacle_height
 from vdstudy.model.statics import SETTLED, StaticEquilibriumError, solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
 from vdstudy.scaling import scaled_vehicle
-from vdstudy.schema import load_vehicle
 from vdstudy.schema.study import Solver
+from vdstudy.schema.vehicle_file import load_vehicle
 from vdstudy.simulate import integrate, run_case
 
 G = 9.81

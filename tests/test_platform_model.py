@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from tests.conftest import ROOT
-from vdstudy.analysis.critical_damping import from_eigenvalues
 from vdstudy.analysis.modal import state_matrix
+from vdstudy.kinds.critical_damping.analysis import from_eigenvalues
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.scaling import scaled_vehicle, total_damping
-from vdstudy.schema import load_vehicle
+from vdstudy.schema.vehicle_file import load_vehicle
 
 PATH = ROOT / "vehicles" / "container_platform_18-9945.yaml"
 LOADINGS = ("empty", "medium", "laden")

@@ -9,7 +9,7 @@ import jsonschema
 import pytest
 import yaml
 
-from vdstudy.schema.export import write_schemas
+from vdstudy.json_schemas import write_schemas
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "schemas"
@@ -24,8 +24,8 @@ def test_committed_schemas_are_up_to_date(tmp_path):
     assert sorted(p.name for p in written) == ["study.schema.json", "vehicle.schema.json"]
     for path in written:
         committed = COMMITTED / path.name
-        assert committed.is_file(), "schemas/ is stale: run python -m vdstudy.schema.export"
-        assert path.read_bytes() == committed.read_bytes(), "schemas/ is stale: run python -m vdstudy.schema.export"
+        assert committed.is_file(), "schemas/ is stale: run python -m vdstudy.json_schemas"
+        assert path.read_bytes() == committed.read_bytes(), "schemas/ is stale: run python -m vdstudy.json_schemas"
 
 
 @pytest.mark.parametrize("name", ["vehicle.schema.json", "study.schema.json"])
@@ -52,7 +52,7 @@ def test_vehicle_schema_rejects_an_unknown_key_and_a_written_table_column():
 
 
 def test_main_writes_into_the_given_directory(tmp_path, capsys):
-    from vdstudy.schema.export import main
+    from vdstudy.json_schemas import main
 
     assert main([str(tmp_path / "out")]) == 0
     assert (tmp_path / "out" / "vehicle.schema.json").is_file()

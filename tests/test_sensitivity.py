@@ -8,9 +8,9 @@ import pytest
 
 from tests.conftest import one_dof
 from vdstudy.analysis.extremes import case_extremes
-from vdstudy.analysis.sensitivity import check_findings, main_step, ranking, sensitivities
+from vdstudy.kinds.sensitivity.analysis import check_findings, main_step, ranking, sensitivities
+from vdstudy.kinds.sensitivity.settings import Finding
 from vdstudy.plan import make_plan
-from vdstudy.schema.study import Finding
 from vdstudy.simulate import run_case
 
 MASS, STIFFNESS, DAMPING, OFFSET = 100.0, 40e3, 800.0, 0.02  # kg, N/m, N s/m, m: ζ = 0.2

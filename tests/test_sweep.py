@@ -9,8 +9,9 @@ import pandas as pd
 import pytest
 
 from tests.conftest import ROOT
-from vdstudy.analysis.sweep import rational_range, sweep_table
-from vdstudy.excitation import FadedProfile, road_of
+from vdstudy.excitations import road_of
+from vdstudy.excitations.irregularities import FadedProfile
+from vdstudy.kinds.sweep.analysis import rational_range, sweep_table
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case, write_case
 
@@ -108,8 +109,8 @@ def test_road_of_builds_a_seeded_profile(write_yaml):
 
 
 def test_report_tables_are_rendered_as_html_not_escaped():
+    from vdstudy.kinds.sweep.report import grid_html
     from vdstudy.report.render import environment
-    from vdstudy.report.sweep import grid_html
 
     html = environment().from_string("{{ table }}").render(table=grid_html(pd.DataFrame({40.0: [0.2, 0.3]}), "T"))
     assert "<table" in html and "&lt;table" not in html

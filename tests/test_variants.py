@@ -8,14 +8,16 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT
-from vdstudy.analysis.comparison import check_variant_findings, comparison, mean_absolute_differences
-from vdstudy.excitation import TrackRoad
+from vdstudy.excitations.obstacle_track import TrackRoad
+from vdstudy.kinds.variants.analysis import check_variant_findings, comparison, mean_absolute_differences
+from vdstudy.kinds.variants.settings import VariantFinding
 from vdstudy.model.channels import tire_lift_off
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.plan import make_plan
-from vdstudy.schema import InputError, load_vehicle
-from vdstudy.schema.study import Solver, VariantFinding
+from vdstudy.schema.errors import InputError
+from vdstudy.schema.study import Solver
+from vdstudy.schema.vehicle_file import load_vehicle
 from vdstudy.simulate import integrate
 
 TROLLEYBUS = ROOT / "vehicles/skoda_21tr.yaml"

@@ -8,7 +8,7 @@ import sys
 import traceback
 from pathlib import Path
 
-from vdstudy.schema import InputError
+from vdstudy.schema.errors import InputError
 
 
 def _simulate(args) -> int:
@@ -47,22 +47,29 @@ def _extremes(args) -> int:
 
 
 def _analyse(args) -> int:
-    from vdstudy.analysis import ANALYSES
     from vdstudy.files import atomic_write
     from vdstudy.plan import make_plan
+    from vdstudy.registry import resolve, study_kind
 
     plan = make_plan(args.study)
     results = Path(args.results)
-    for filename, analyse in ANALYSES[plan.loaded.study.kind].items():
-        table = analyse(plan, results)
+    for filename, analysis in study_kind(plan.loaded.study.kind).analyses.items():
+        table = resolve(analysis)(plan, results)
         atomic_write(results / filename, lambda p, table=table: table.to_csv(p, index=False, float_format="%.6g"))
     return 0
 
 
-def _identify(args) -> int:
-    from vdstudy.identification.run import identify
+def _drive(args) -> int:
+    from vdstudy.loading import load_study
+    from vdstudy.registry import resolve, study_kind
 
-    identify(Path(args.study), Path(args.results), args.workers)  # a failed fit is recorded as a result
+    kind = study_kind(load_study(args.study).study.kind)
+    if kind.driver is None:
+        print(
+            f"error: {args.study}: kind {kind.name} has no driver job; its cases run as simulate jobs", file=sys.stderr
+        )
+        return 2
+    resolve(kind.driver.run)(Path(args.study), Path(args.results), args.workers)  # a failure is recorded as a result
     return 0
 
 
@@ -105,11 +112,13 @@ def main(argv: list[str] | None = None) -> int:
     analyse.add_argument("--study", required=True)
     analyse.add_argument("--results", required=True)
     analyse.set_defaults(run=_analyse)
-    identify = commands.add_parser("identify", help="fit an identification study's factors (all its stages)")
-    identify.add_argument("--study", required=True)
-    identify.add_argument("--results", required=True)
-    identify.add_argument("--workers", type=int, default=1, help="simulations run in parallel")
-    identify.set_defaults(run=_identify)
+    drive = commands.add_parser(
+        "drive", help="run a study whose kind decides its cases while it runs (e.g. fit an identification)"
+    )
+    drive.add_argument("--study", required=True)
+    drive.add_argument("--results", required=True)
+    drive.add_argument("--workers", type=int, default=1, help="simulations run in parallel")
+    drive.set_defaults(run=_drive)
     for name, run, help_text in (
         ("extremes", _extremes, "tabulate the extremes of every complete case"),
         ("report", _report, "render the study's HTML report (and its PDF and summary)"),

@@ -12,14 +12,16 @@ import numpy as np
 import pandas as pd
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 
-from vdstudy.excitation import road_of
+from vdstudy.cases import Case
+from vdstudy.excitations import road_of
 from vdstudy.files import atomic_write
+from vdstudy.loading import LoadedStudy
 from vdstudy.model.channels import channel_values, tire_lift_off
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
-from vdstudy.plan import Case, StudyPlan
+from vdstudy.plan import StudyPlan
 from vdstudy.scaling import scaled_vehicle
-from vdstudy.schema.loader import LoadedStudy, initial_offsets
+from vdstudy.schema.checks import initial_offsets
 from vdstudy.schema.study import Solver
 from vdstudy.schema.vehicle import Vehicle
 from vdstudy.static_load import static_load_run

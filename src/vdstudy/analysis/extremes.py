@@ -40,3 +40,8 @@ def study_extremes(case_files: list[tuple[Path, Path]]) -> pd.DataFrame:
     """extremes.csv of a study from its cases' (parquet, json) pairs, in the given case order."""
     frames = [case_extremes(pd.read_parquet(parquet), json.loads(record.read_text())) for parquet, record in case_files]
     return pd.concat(frames, ignore_index=True)
+
+
+def read_extremes(results: Path) -> pd.DataFrame:
+    """extremes.csv of the study whose results are in the folder `results`."""
+    return pd.read_csv(Path(results) / "extremes.csv")

@@ -21,7 +21,8 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vdstudy.characteristics import LawBank
-from vdstudy.excitation import LEFT, RIGHT, TRACK_SHIFT, TrackRoad
+from vdstudy.excitations.obstacle_track import TrackRoad
+from vdstudy.excitations.tracks import LEFT, RIGHT, TRACK_SHIFT, shifted
 from vdstudy.schema.vehicle import AppliedLoad, BushingInSeriesWithDamper, TireContact, Vehicle
 
 
@@ -66,7 +67,7 @@ class ElementForces:
         centers = [vehicle.force_elements[i].wheel_center for i in tires]
         x_front = max((c[0] for c in centers), default=0.0)
         sides = np.array([LEFT if c[1] > 0 else RIGHT for c in centers], dtype=int)
-        self._tire_lookup_x = TrackRoad.shifted(sides, np.array([c[0] - x_front for c in centers]))
+        self._tire_lookup_x = shifted(sides, np.array([c[0] - x_front for c in centers]))
         # times at which some tire is on an obstacle; a random profile is everywhere
         if isinstance(road, TrackRoad):
             self._busy = _obstacle_contact_times(road, self._tire_lookup_x, speed)

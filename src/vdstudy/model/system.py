@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from vdstudy.excitation import TrackRoad
+from vdstudy.excitations.obstacle_track import TrackRoad
 from vdstudy.model.forces import ElementForces, force_system
 from vdstudy.model.kinematics import KINEMATICS, element_measures
 from vdstudy.model.plant import PlantModel, build_plant

@@ -9,7 +9,7 @@ import matplotlib
 import pandas as pd
 from matplotlib.figure import Figure
 
-from vdstudy.plan import Window
+from vdstudy.cases import Window
 from vdstudy.report.tables import obstacle_label
 
 QUANTITY = {

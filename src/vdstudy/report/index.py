@@ -1,8 +1,8 @@
 """The run's index, results/index.html: every study's kind, status and links to its HTML and PDF reports.
 
 A study's title, kind and planned cases come from its summary.json (written with its report), its status
-from its case records `cases/<case>.json` (an identification: from its stages in summary.json): complete when
-every planned case is, else how many failed or are missing.
+from its case records `cases/<case>.json` and the other parts its kind lists in summary.json (e.g. an
+identification's stages): complete when every planned case and part is, else how many failed or are missing.
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ from pathlib import Path
 
 from vdstudy.files import atomic_write
 from vdstudy.report.provenance import version
-from vdstudy.report.render import environment, stylesheet
 from vdstudy.report.summary import SUMMARY, read_summary
+from vdstudy.report.templates import environment, stylesheet
 
 FORMATS = {"HTML": "report.html", "PDF": "report.pdf"}
 
@@ -49,8 +49,8 @@ def study_entry(directory: Path, index_folder: Path) -> StudyEntry:
     for name in summary["cases"]:
         record = directory / "cases" / f"{name}.json"
         statuses[name] = json.loads(record.read_text())["status"] if record.is_file() else "missing"
-    for name, status in summary.get("stages", {}).items():  # an identification's stages stand for its cases
-        statuses[f"stage {name}"] = {"not run": "missing"}.get(status, status)
+    for name, status in summary.get("parts", {}).items():  # e.g. an identification's stages, beside its cases
+        statuses[name] = {"not run": "missing"}.get(status, status)
     return StudyEntry(
         study=summary["study"],
         title=summary["title"],

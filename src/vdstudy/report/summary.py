@@ -7,20 +7,23 @@ from pathlib import Path
 
 from vdstudy.files import atomic_write
 from vdstudy.plan import StudyPlan
+from vdstudy.registry import resolve, study_kind
 
 SUMMARY = "summary.json"
 
 
 def write_summary(plan: StudyPlan, path: Path) -> None:
-    """The study's name, title, kind and planned cases (in plan order) as JSON at `path`."""
+    """The study's name, title, kind, planned cases (in plan order) and the status of its other parts as JSON at
+    `path` (parts: {name: 'complete', 'failed' or 'not run'})."""
     summary = {
         "study": plan.name,
         "title": plan.loaded.study.title,
         "kind": plan.loaded.study.kind,
         "cases": [case.name for case in plan.cases],
     }
-    if plan.loaded.study.kind == "identification":  # no cases: its stages' status ('complete', 'failed', 'not run')
-        summary["stages"] = json.loads((path.parent / "identification.json").read_text())["stage_status"]
+    kind = study_kind(plan.loaded.study.kind)
+    if kind.statuses is not None:  # parts of the study besides its cases, e.g. an identification's stages
+        summary["parts"] = resolve(kind.statuses)(path.parent)
     atomic_write(path, lambda p: p.write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n"))
 
 

@@ -1,5 +1,1 @@
-"""Pydantic models of the files users write (vehicle and study YAML) and their loaders."""
-
-from vdstudy.schema.loader import InputError, load_study, load_vehicle
-
-__all__ = ["InputError", "load_study", "load_vehicle"]
+"""Pydantic models of the files users write (vehicle and study YAML), their error messages, shared checks."""

@@ -6,7 +6,6 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from vdstudy.schema.identification import Identification
 from vdstudy.schema.quantities import Length, Speed, Strict, Time
 
 
@@ -158,153 +157,14 @@ class ChannelGroup(Strict):
     channels: tuple[str, ...] = Field(min_length=1)
 
 
-class VariantSelection(Strict):
-    """Extremes of some variants (default all), channels (default all) and extremes (default min and max)."""
+class StudyFields(Strict):
+    """What every study file says, whatever its kind; `vdstudy.kinds.study_model()` adds `kind:` and the block of
+    every registered kind (e.g. `sensitivity:`) to make the model a study file is validated against."""
 
-    variants: tuple[str, ...] = ()
-    channels: tuple[str, ...] = ()
-    extremes: tuple[Literal["min", "max"], ...] = ()
-
-
-class Variants(Strict):
-    """Named variants of the vehicle file (its `variants:`), run side by side; 'base' is the file as it is."""
-
-    cases: tuple[str, ...] = Field(min_length=1)
-    findings: tuple[VariantFinding, ...] = ()
-    groups: tuple[ChannelGroup, ...] = Field(default=(), description="channel groups of the agreement table")
-
-
-class Selection(Strict):
-    """Some relative sensitivities: of these parameters, on these channels (default all), these extremes."""
-
-    parameters: tuple[str, ...] = Field(min_length=1)
-    channels: tuple[str, ...] = ()
-    extremes: tuple[Literal["min", "max"], ...] = ()
-
-
-class Finding(Strict):
-    """A claim to check: mean |S| over `larger` exceeds `factor` × mean |S| over `smaller`."""
-
-    claim: str
-    larger: Selection
-    smaller: Selection
-    factor: float = Field(default=1.0, gt=0)
-
-
-class StepStudy(Strict):
-    """Relative sensitivities of one parameter for several steps, to show where the difference is reliable."""
-
-    parameter: str
-    steps: tuple[float, ...] = Field(min_length=2)
-
-    @model_validator(mode="after")
-    def _steps(self):
-        if any(not 0 < step < 1 for step in self.steps):
-            raise ValueError("every step must be a relative change between 0 and 1 (e.g. 0.01 for 1 %)")
-        return self
-
-
-class Sensitivity(Strict):
-    """One-at-a-time relative sensitivities (Polach & Hajžman 2008, eq. 5) of every monitored extreme.
-
-    S_j = (y(p0 + Δp_j) − y(p0)) / Δp_j · p_j0 / y(p0), with Δp_j = relative_step · p_j0 a scaling of the whole
-    characteristic of parameter group j; `central` differences use y(p0 + Δp_j) − y(p0 − Δp_j) over 2 Δp_j.
-    """
-
-    parameters: tuple[str, ...] = Field(min_length=1, description="parameter groups of the vehicle file")
-    relative_step: float = Field(default=0.1, gt=0, lt=1)
-    scheme: Literal["forward", "central"] = "forward"
-    near_zero: Length = Field(default=0.001, description="baselines |y| below this are flagged, not divided")
-    step_study: StepStudy | None = None
-    findings: tuple[Finding, ...] = ()
-    groups: tuple[ChannelGroup, ...] = Field(default=(), description="report figures; default: all channels in one")
-
-
-class VariantFinding(Strict):
-    """A claim to check on a variants study: metric(larger) > factor × metric(smaller).
-
-    metric mean_absolute_extreme: mean |extreme| [mm] of the selected variants, channels and extremes;
-    mean_absolute_difference: mean |ours − reference| [mm] of the selection.
-    """
-
-    claim: str
-    metric: Literal["mean_absolute_extreme", "mean_absolute_difference"]
-    larger: VariantSelection
-    smaller: VariantSelection
-    factor: float = Field(default=1.0, gt=0)
-
-
-class Mode(Strict):
-    """A mode of free oscillation: the initial offsets that start it and the channel whose decay is judged."""
-
-    name: str
-    offsets: tuple[CoordinateOffset, ...] = Field(min_length=1)
-    channel: str = Field(description="a displacement channel (relative to static equilibrium) of the mode")
-
-
-class CriticalDamping(Strict):
-    """The smallest total damping at which each mode's free oscillation is aperiodic, per loading.
-
-    Every loading × mode × scale is one free oscillation with the dampers of `damping_group` scaled; a case is
-    aperiodic when it overshoots the static equilibrium by less than `overshoot_tolerance` × its initial offset.
-    """
-
-    damping_group: str = Field(description="parameter group of all the car's dampers (linear laws)")
-    loadings: tuple[str, ...] = Field(default=("base",), description="vehicle variants; 'base' is the file")
-    modes: tuple[Mode, ...] = Field(min_length=1)
-    scales: tuple[float, ...] = Field(min_length=2, description="factors on the dampers of the sweep, > 0")
-    duration: Time
-    overshoot_tolerance: float = Field(default=1e-3, gt=0, lt=1)
-    recommended: tuple[float, float] = Field(default=(0.25, 0.35), description="fractions of critical")
-
-    @model_validator(mode="after")
-    def _scales(self):
-        if any(s <= 0 for s in self.scales) or list(self.scales) != sorted(set(self.scales)):
-            raise ValueError("scales must be positive, distinct and increasing")
-        if self.duration <= 0:
-            raise ValueError("duration must be positive")
-        return self
-
-
-class SweepAxis(Strict):
-    """One axis of a full-factorial sweep: the driving speed, or the damping rate of a group's linear dampers."""
-
-    kind: Literal["speed", "damping_rate"]
-    label: str = Field(description="column name in sweep.csv and the report, e.g. 'beta' or 'speed'")
-    group: str | None = Field(default=None, description="parameter group (damping_rate axes)")
-    values: tuple[str, ...] = Field(min_length=1, description="with units, e.g. '17.5 kN s/m' or '40 km/h'")
-    unit: str = Field(description="unit of the values in sweep.csv and the report, e.g. 'kN s/m'")
-
-    @model_validator(mode="after")
-    def _group(self):
-        if (self.kind == "damping_rate") != (self.group is not None):
-            raise ValueError("a damping_rate axis names its group; a speed axis does not")
-        return self
-
-
-class Metric(Strict):
-    """A result per case: `dynamic_coefficient` = max over the channels and the window (after the fade-in) of
-    |F − F_static| / F_static, the coefficient of vertical dynamics of the CIS wagon norms; force channels only."""
-
-    name: str
-    kind: Literal["dynamic_coefficient"]
-    channels: tuple[str, ...] = Field(min_length=1)
-
-
-class Sweep(Strict):
-    """A full-factorial grid over the axes; one case per grid point; metrics per case."""
-
-    axes: tuple[SweepAxis, ...] = Field(min_length=1, max_length=2)
-    metrics: tuple[Metric, ...] = Field(min_length=1)
-    rational: str | None = Field(default=None, description="metric whose best rows give the rational range")
-    rational_tolerance: float = Field(default=0.05, gt=0, description="within this fraction of the best mean")
-
-
-class Study(Strict):
     name: str | None = Field(default=None, description="results land in results/<name>/ (default: file stem)")
     title: str
     description: str | None = None
-    kind: Literal["baseline", "sensitivity", "variants", "critical_damping", "sweep", "identification"]
+    kind: str = Field(description="the study kind (docs/studies.md); its block holds the kind's own settings")
     vehicle: str = Field(description="vehicle file, relative to the study file")
     variant: str | None = Field(default=None, description="a variant of the vehicle file to run (e.g. a loading)")
     speed: Speed | None = Field(default=None, description="driving speed; required on an obstacle track")
@@ -325,29 +185,11 @@ class Study(Strict):
         default=True, description="also rerun linearized cases with exact kinematics to state that error"
     )
 
-    sensitivity: Sensitivity | None = None
-    variants: Variants | None = None
-    critical_damping: CriticalDamping | None = None
-    sweep: Sweep | None = None
-    identification: Identification | None = None
+    @property
+    def driven(self) -> bool:
+        """Whether the vehicle drives along a track (so it needs a speed)."""
+        return self.excitation is not None and self.excitation.kind in ("obstacle_track", "random_track")
 
-    @model_validator(mode="after")
-    def _speed(self):
-        if (self.excitation is None) != (self.kind == "critical_damping"):
-            raise ValueError("excitation: required, except for kind critical_damping whose modes start the oscillation")
-        driven = self.excitation is not None and self.excitation.kind in ("obstacle_track", "random_track")
-        swept = self.sweep is not None and any(axis.kind == "speed" for axis in self.sweep.axes)
-        if driven and self.speed is None and not swept:
-            raise ValueError("speed is required to drive a track (or a sweep axis of kind speed)")
-        if self.speed is not None and self.speed <= 0:
-            raise ValueError("speed must be positive")
-        return self
-
-    @model_validator(mode="after")
-    def _kind_block(self):
-        for kind in ("sensitivity", "variants", "critical_damping", "sweep", "identification"):
-            if self.kind == kind and getattr(self, kind) is None:
-                raise ValueError(f"kind {kind} needs a {kind}: block (see docs/studies.md)")
-            if self.kind != kind and getattr(self, kind) is not None:
-                raise ValueError(f"a {kind}: block belongs to kind {kind}, not {self.kind}")
-        return self
+    def block(self):
+        """The settings block of this study's kind (e.g. its `sensitivity:`), or None for a kind without one."""
+        return getattr(self, self.kind, None)

@@ -1,0 +1,31 @@
+"""Excitations: what moves the vehicle, one module per `excitation.kind` behind one interface.
+
+Each module has `timing(excitation, speed [m/s], vehicle)` → (duration [s], windows), `describe(excitation)` →
+a sentence for the report, WINDOWS (how its windows are defined, in words) and ROAD: 'module:function'
+building the road model under the contact points from the excitation (imported by simulate jobs only), or None
+for a level road. Road vocabulary: a track has two wheel tracks or rails, LEFT and RIGHT (tracks.py).
+"""
+
+from __future__ import annotations
+
+from vdstudy.excitations import initial_offset, obstacle_track, random_track, static_load
+from vdstudy.registry import resolve
+
+EXCITATIONS = {
+    "obstacle_track": obstacle_track,
+    "random_track": random_track,
+    "initial_offset": initial_offset,
+    "static_load": static_load,
+}
+
+
+def excitation_module(excitation):
+    """The module of an excitation (a study's `excitation:`); None (a kind that starts its own cases) is a free
+    oscillation on a level road."""
+    return initial_offset if excitation is None else EXCITATIONS[excitation.kind]
+
+
+def road_of(excitation):
+    """The road model under the contact points, or None for a level road (free decay, static load)."""
+    reference = excitation_module(excitation).ROAD
+    return resolve(reference)(excitation) if reference else None

@@ -1,0 +1,175 @@
+"""Random vertical irregularities of the two rails (or wheel tracks) generated from a published PSD.
+
+A profile is a sum of cosines with random phases,
+
+    z(x) = Σ_k sqrt(2 S(Ω_k) ΔΩ) cos(Ω_k x + φ_k),
+
+with S the one-sided PSD [m²/(rad/m)] over the angular wavenumber Ω [rad/m], Ω_k = k ΔΩ covering the band
+between the longest and the shortest wavelength, and φ_k uniform on [0, 2π) from numpy's `default_rng`.
+With ΔΩ = 2π / P the sum is periodic with period P ≥ the requested length, and on a uniform grid of spacing
+h = P / N it is exactly an inverse real FFT of size N; the slope is the analytic derivative
+Σ −a_k Ω_k sin(Ω_k x + φ_k), evaluated on the same grid the same way. Lookups interpolate both linearly.
+
+PSDs (S in m²/(rad/m)):
+- "fra": FRA track classes 1-6, vertical profile, S(Ω) = k A_v Ω_c² / (Ω² (Ω² + Ω_c²)), k = 0.25,
+  Ω_c = 0.8245 rad/m and A_v = 1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339 cm²·rad/m for classes 1-6
+  (Hamid & Yang 1981, as tabulated in Garg & Dukkipati, Dynamics of Railway Vehicle Systems, 1984; the
+  class 5 pair A_v = 0.2095 cm²·rad/m, Ω_c = 0.8242 rad/m also appears in public rail-unevenness code that
+  cites Zhang et al. 2001).
+- "iso8608": ISO 8608 road classes A-H, G_d(n) = G_d(n0) (n / n0)^-2, n0 = 0.1 cycle/m, G_d(n0) =
+  16·4^i × 10⁻⁶ m³ for class i = 0 (A) ... 7 (H) (the geometric means of the classes); S(Ω) = G_d(Ω/2π) / 2π.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.fft import irfft, next_fast_len
+
+from vdstudy.excitations.tracks import LEFT, RIGHT, TRACK_SHIFT, unshifted
+from vdstudy.schema.study import RandomTrack
+
+FRA_K = 0.25
+FRA_CUTOFF = 0.8245  # Ω_c [rad/m]
+FRA_ROUGHNESS = {1: 1.2107, 2: 1.0181, 3: 0.6816, 4: 0.5376, 5: 0.2095, 6: 0.0339}  # A_v [cm²·rad/m]
+ISO_8608_N0 = 0.1  # reference spatial frequency [cycle/m]
+ISO_8608_GD_N0 = {c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")}  # G_d(n0) [m³]
+
+
+def fra_vertical_profile_psd(omega: np.ndarray, track_class: int) -> np.ndarray:
+    """FRA vertical-profile PSD [m²/(rad/m)] of track class 1-6 at angular wavenumbers omega [rad/m]."""
+    if track_class not in FRA_ROUGHNESS:
+        raise ValueError(f"FRA track class must be one of {sorted(FRA_ROUGHNESS)}, got {track_class!r}")
+    roughness = FRA_ROUGHNESS[track_class] * 1e-4  # cm² → m²
+    omega = np.asarray(omega, dtype=float)
+    return FRA_K * roughness * FRA_CUTOFF**2 / (omega**2 * (omega**2 + FRA_CUTOFF**2))
+
+
+def iso_8608_psd(omega: np.ndarray, road_class: str) -> np.ndarray:
+    """ISO 8608 road PSD [m²/(rad/m)] of class A-H at angular wavenumbers omega [rad/m] (waviness w = 2)."""
+    if road_class not in ISO_8608_GD_N0:
+        raise ValueError(f"ISO 8608 road class must be one of {sorted(ISO_8608_GD_N0)}, got {road_class!r}")
+    n = np.asarray(omega, dtype=float) / (2 * np.pi)
+    return ISO_8608_GD_N0[road_class] * (n / ISO_8608_N0) ** -2 / (2 * np.pi)
+
+
+PSDS = {"fra": fra_vertical_profile_psd, "iso8608": iso_8608_psd}
+
+
+def psd(name: str, profile_class: int | str, omega: np.ndarray) -> np.ndarray:
+    """One-sided PSD [m²/(rad/m)] named `name` ("fra" or "iso8608") of class `profile_class` at omega [rad/m]."""
+    if name not in PSDS:
+        raise ValueError(f"unknown PSD {name!r}; known: {sorted(PSDS)}")
+    return PSDS[name](omega, profile_class)
+
+
+@dataclass(frozen=True)
+class RandomRailProfile:
+    """Vertical irregularities of the left and right rail on one periodic grid.
+
+    A lookup coordinate is x + side · TRACK_SHIFT (x the road coordinate [m], side LEFT or RIGHT; see
+    vdstudy.excitations.tracks); the profile repeats with `period`, so any x (also behind the start) is defined.
+    """
+
+    spacing: float  # grid spacing h [m]
+    period: float  # P [m]
+    heights: np.ndarray  # (2, N + 1): rows LEFT, RIGHT; the last column repeats the first [m]
+    slopes: np.ndarray  # (2, N + 1) [-]
+
+    @classmethod
+    def from_psd(
+        cls,
+        psd_name: str,
+        profile_class: int | str,
+        seed: int,
+        length: float,
+        shortest_wavelength: float = 1.5,
+        longest_wavelength: float = 150.0,
+        spacing: float | None = None,
+        same_on_both_rails: bool = False,
+    ) -> RandomRailProfile:
+        """Generate both rails' profiles.
+
+        psd_name, profile_class: see `psd`. seed: phases of the left rail from `default_rng` of the first,
+        the right rail's from the second of two seeds spawned from `seed` (`SeedSequence.spawn`), or the left
+        rail's if `same_on_both_rails`. length [m]: the profile does not repeat within it (P ≥ length; it also
+        sets ΔΩ = 2π / P). Band [m]: wavelengths 2π/Ω_k from shortest to longest. spacing [m]: grid step h,
+        default shortest_wavelength / 30, at which linear interpolation of the shortest (and smallest) wave errs
+        by at most (2π h / λ)² / 8 = 0.55 % of its amplitude.
+        """
+        spacing = shortest_wavelength / 30 if spacing is None else spacing
+        if not 0 < shortest_wavelength < longest_wavelength:
+            raise ValueError("the band needs 0 < shortest_wavelength < longest_wavelength")
+        if not 0 < spacing <= shortest_wavelength / 4:
+            raise ValueError(f"spacing must be positive and at most shortest_wavelength / 4, got {spacing} m")
+        size = next_fast_len(math.ceil(max(length, longest_wavelength) / spacing))
+        period = size * spacing
+        k = np.arange(math.ceil(period / longest_wavelength), math.floor(period / shortest_wavelength) + 1)
+        omega = 2 * np.pi * k / period
+        amplitude = np.sqrt(2 * psd(psd_name, profile_class, omega) * (2 * np.pi / period))
+        left_rng, right_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
+        left_phase = left_rng.uniform(0.0, 2 * np.pi, k.size)
+        right_phase = left_phase if same_on_both_rails else right_rng.uniform(0.0, 2 * np.pi, k.size)
+        phases = {LEFT: left_phase, RIGHT: right_phase}
+        heights, slopes = np.empty((2, size + 1)), np.empty((2, size + 1))
+        for side, phase in phases.items():
+            # irfft(X, N)[j] = Σ_k 2 Re(X_k e^{2πi kj/N}) / N for 0 < k < N/2: the cosine sum at x_j = j h
+            spectrum = np.zeros(size // 2 + 1, dtype=complex)
+            spectrum[k] = size / 2 * amplitude * np.exp(1j * phase)
+            heights[side, :-1] = irfft(spectrum, n=size)
+            spectrum[k] *= 1j * omega  # d/dx of e^{iΩx}
+            slopes[side, :-1] = irfft(spectrum, n=size)
+        heights[:, -1], slopes[:, -1] = heights[:, 0], slopes[:, 0]
+        return cls(spacing=spacing, period=period, heights=heights, slopes=slopes)
+
+    def height_and_slope(self, shifted_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rail height [m] and slope dz/dx [-] at lookup coordinates x + side · TRACK_SHIFT (any shape)."""
+        shifted_x = np.asarray(shifted_x, dtype=float)
+        side = np.rint(shifted_x / TRACK_SHIFT).astype(int)
+        u = np.mod(shifted_x - side * TRACK_SHIFT, self.period) / self.spacing
+        i = np.minimum(u.astype(int), self.heights.shape[1] - 2)
+        w = u - i
+        z, slope = ((1 - w) * table[side, i] + w * table[side, i + 1] for table in (self.heights, self.slopes))
+        return z, slope
+
+
+@dataclass(frozen=True)
+class FadedProfile:
+    """A rail/road profile whose irregularities fade in over the first `fade_in` metres (x ≥ 0).
+
+    The weight is the C1-smooth step 3u² − 2u³, u = x / fade_in, so the road slope has no jump (a C1 road
+    halves the integrator's steps, DESIGN.md).
+
+    Behind the start (x < 0, where the rear axles stand at t = 0) the track is level, so the vehicle starts
+    from its static equilibrium; lookup coordinates as vdstudy.excitations.tracks.
+    """
+
+    profile: object  # anything with height_and_slope(shifted_x), e.g. a RandomRailProfile
+    fade_in: float  # m
+
+    def height_and_slope(self, shifted_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        z, slope = self.profile.height_and_slope(shifted_x)
+        _, x = unshifted(shifted_x)
+        if self.fade_in <= 0:
+            weight, weight_slope = (x >= 0).astype(float), np.zeros_like(x)
+        else:
+            u = np.clip(x / self.fade_in, 0.0, 1.0)
+            weight = u * u * (3.0 - 2.0 * u)
+            weight_slope = 6.0 * u * (1.0 - u) / self.fade_in
+        return weight * z, weight * slope + weight_slope * z
+
+
+def faded_profile(track: RandomTrack) -> FadedProfile:
+    """The road model of a random track: its seeded profile, faded in."""
+    profile = RandomRailProfile.from_psd(
+        track.psd,
+        track.profile_class,
+        track.seed,
+        track.length,
+        shortest_wavelength=track.shortest_wavelength,
+        longest_wavelength=track.longest_wavelength,
+        same_on_both_rails=track.same_on_both_rails,
+    )
+    return FadedProfile(profile, track.fade_in)

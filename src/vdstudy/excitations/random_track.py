@@ -1,0 +1,30 @@
+"""Excitation `random_track`: random vertical irregularities of both rails or wheel tracks from a PSD, seeded.
+
+The profile itself is synthesized by vdstudy.excitations.irregularities (only simulate jobs import it).
+Window: the whole run after the fade-in.
+"""
+
+from __future__ import annotations
+
+from vdstudy.cases import Window
+from vdstudy.schema.study import RandomTrack
+
+ROAD = "vdstudy.excitations.irregularities:faded_profile"
+WINDOWS = "extremes are taken over the run after the fade-in of the irregularities (window 'run')"
+
+
+def timing(track: RandomTrack, speed: float, vehicle) -> tuple[float, tuple[Window, ...]]:
+    """The front axle drives `length` [m]; the window starts after the fade-in."""
+    duration = track.length / speed
+    return duration, (Window("run", track.fade_in / speed, duration),)
+
+
+def describe(track: RandomTrack) -> str:
+    """One sentence for the report."""
+    rails = "the same on both rails" if track.same_on_both_rails else "independent on the two rails"
+    band = f"{track.shortest_wavelength:g} – {track.longest_wavelength:g} m"
+    return (
+        f"random vertical irregularities, {track.psd.upper()} class {track.profile_class} PSD, "
+        f"wavelengths {band}, seed {track.seed}, {rails}, over {track.length:g} m, "
+        f"faded in over the first {track.fade_in:g} m"
+    )

@@ -1,0 +1,25 @@
+"""The lookup convention of wheel tracks (a road's wheel tracks or a track's two rails) that every road shares.
+
+Moving-road formulation: the vehicle does not move forward; contact point i at longitudinal position x_i
+(vehicle frame) sees the height z(v·t + x_i − x_front) of its track, where x_front is the frontmost contact
+point, so the front axle starts at road coordinate 0. Both tracks share one coordinate axis: a point on track
+`side` (LEFT or RIGHT) at road coordinate x is looked up at x + side · TRACK_SHIFT.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+LEFT, RIGHT = 0, 1
+TRACK_SHIFT = 1.0e6  # [m] the right track's coordinates are shifted by this much, so one sorted array holds both
+
+
+def shifted(side: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Lookup coordinate of road coordinate x [m] on track `side` (LEFT or RIGHT)."""
+    return x + side * TRACK_SHIFT
+
+
+def unshifted(shifted_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(side, road coordinate [m]) of lookup coordinates."""
+    side = np.rint(np.asarray(shifted_x) / TRACK_SHIFT)
+    return side, np.asarray(shifted_x) - side * TRACK_SHIFT

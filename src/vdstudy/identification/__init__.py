@@ -1,1 +1,0 @@
-"""Study kind identification: bounded least squares of model factors against measured values."""

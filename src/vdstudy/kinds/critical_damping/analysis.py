@@ -1,0 +1,209 @@
+"""Critical damping of free-oscillation modes: from the simulated free decays, cross-checked by eigenvalues.
+
+Free oscillation: a case is aperiodic when its monitored channel overshoots the static equilibrium by less than
+the tolerance × its initial offset. The sweep brackets the critical scale between the last oscillatory and the
+first aperiodic scale (an overshoot below the tolerance can still be oscillatory: ζ = 0.9 overshoots by 0.15 %);
+the value is refined from the oscillatory cases' overshoot ratios r through the single-mode relation
+ζ = δ / sqrt(π² + δ²), δ = −ln r: ζ of the last two oscillatory cases is extrapolated linearly in the scale to
+ζ = 1 (for one oscillatory case, critical scale = scale / ζ, as damping ∝ scale).
+Eigenvalues: the linearized model's complex pair that moves the mode's channel most at the smallest scale is
+followed by mode-shape similarity as the dampers grow; the critical scale is where it turns real (ζ = 1). Following
+the pair matters: with stiff dampers the body oscillates on the track instead, a different mode.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from vdstudy.analysis.extremes import read_extremes
+from vdstudy.analysis.modal import state_matrix
+from vdstudy.kinds.critical_damping import case_name
+from vdstudy.model.channels import channel_measure
+from vdstudy.model.kinematics import KINEMATICS
+from vdstudy.model.statics import solve_static_equilibrium
+from vdstudy.model.system import VehicleSystem, build_system
+from vdstudy.plan import StudyPlan
+from vdstudy.scaling import scaled_vehicle, total_damping
+from vdstudy.schema.vehicle import ElementChannel, Vehicle
+
+COLUMNS = [
+    "loading",
+    "mode",
+    "method",
+    "critical_scale",
+    "critical_total_damping_kNs_per_m",
+    "recommended_low",
+    "recommended_high",
+    "bracket_low_scale",
+    "bracket_high_scale",
+    "note",
+]
+PARTICIPATION = 0.2  # smallest share of a complex pair's motion in the mode's channel for it to be that mode
+
+
+def overshoot_ratio(rows: pd.DataFrame) -> tuple[float, str]:
+    """Overshoot through equilibrium / initial offset of one free decay (its extremes row), and a note."""
+    row = rows.iloc[0]
+    if row["t_max_s"] == 0.0 and row["max"] > 0:
+        initial, overshoot = row["max"], -row["min"]
+    elif row["t_min_s"] == 0.0 and row["min"] < 0:
+        initial, overshoot = -row["min"], row["max"]
+    else:  # the response left the initial value behind: coupled modes; judge by the larger side
+        initial, overshoot = max(abs(row["max"]), abs(row["min"])), min(abs(row["max"]), abs(row["min"]))
+        return max(overshoot, 0.0) / initial, "the free decay grew beyond its initial offset"
+    return max(overshoot, 0.0) / initial, ""
+
+
+def effective_zeta(ratio: float) -> float:
+    """Damping ratio of a single mode whose free decay overshoots by `ratio`: ζ = δ / sqrt(π² + δ²), δ = −ln r."""
+    decrement = -np.log(ratio)
+    return float(decrement / np.sqrt(np.pi**2 + decrement**2))
+
+
+def from_free_oscillation(scales, ratios, tolerance: float) -> tuple[float, float, float, str]:
+    """(critical scale, bracket low, bracket high, note) from the overshoot ratios of the sweep."""
+    aperiodic = [r <= tolerance for r in ratios]
+    if all(aperiodic):
+        return scales[0], np.nan, scales[0], "aperiodic already at the smallest scale; extend the sweep down"
+    last = max(i for i, a in enumerate(aperiodic) if not a)
+    if last == len(scales) - 1:
+        low, high, note = scales[last], np.nan, "no aperiodic case; extend the sweep up"
+    else:
+        low, high, note = scales[last], scales[last + 1], ""
+    zeta = [effective_zeta(r) for r in ratios[: last + 1]]
+    if last >= 1:  # ζ grows about linearly with the damping: extrapolate the last two oscillatory cases to ζ = 1
+        (s1, z1), (s2, z2) = (scales[last - 1], zeta[last - 1]), (scales[last], zeta[last])
+        estimate = s2 + (1.0 - z2) * (s2 - s1) / (z2 - z1)
+    else:
+        estimate = low / zeta[last]
+    if np.isfinite(high) and estimate > high:
+        note = "; ".join(filter(None, [note, "the estimate lies above the first case judged aperiodic"]))
+    return float(estimate), low, high, note
+
+
+def _channel_row(system: VehicleSystem, channel) -> np.ndarray:
+    """q-row of a monitored channel: how the joint coordinates move it (linearized at the design)."""
+    if isinstance(channel, ElementChannel):
+        return system.forces.kinematics.q_rows[system.forces.names.index(channel.element)]
+    kinematics = KINEMATICS["linearized"]([channel_measure(system.plant_model, channel)], system.plant_model)
+    return kinematics.q_rows[0]
+
+
+class LinearizedDamping:
+    """The state matrix as a function of the damper scale s: A(s) = A(0) + s (A(1) − A(0)).
+
+    Exact for linear dampers: the static equilibrium does not depend on them and their forces are linear in s.
+    """
+
+    def __init__(self, vehicle: Vehicle, group: str, channel):
+        matrices = []
+        for scale in (0.0, 1.0):
+            system = build_system(scaled_vehicle(vehicle, {group: scale}))
+            q = solve_static_equilibrium(system).q
+            matrices.append(state_matrix(system, system.rest_state(q)))
+        self._a0, self._a1 = matrices
+        self._nq = system.nq
+        self._row = _channel_row(system, channel)
+
+    def modes(self, scale: float) -> tuple[np.ndarray, np.ndarray]:
+        """Eigenvalues and (coordinate parts of) eigenvectors with positive imaginary part at `scale`."""
+        eigenvalues, vectors = np.linalg.eig(self._a0 + scale * (self._a1 - self._a0))
+        keep = eigenvalues.imag > 1e-6
+        return eigenvalues[keep], vectors[: self._nq, keep]
+
+    def participation(self, vectors: np.ndarray) -> np.ndarray:
+        """Share of each mode shape's motion in the channel (0 … 1)."""
+        return np.abs(self._row @ vectors) / (np.linalg.norm(self._row) * np.linalg.norm(vectors, axis=0) + 1e-300)
+
+
+def _similarity(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Modal assurance criterion of vector a against each column of b (1 = the same shape)."""
+    return np.abs(np.conj(a) @ b) ** 2 / ((np.conj(a) @ a).real * np.einsum("ij,ij->j", np.conj(b), b).real + 1e-300)
+
+
+def from_eigenvalues(vehicle: Vehicle, group: str, channel, low: float, high: float) -> tuple[float, str]:
+    """The scale at which the mode turns real: the complex pair that moves `channel` most at `low` is followed
+    (by mode-shape similarity) through increasing scales until it has no complex partner left, then bisected."""
+    model = LinearizedDamping(vehicle, group, channel)
+    values, vectors = model.modes(low)
+    share = model.participation(vectors) if values.size else np.zeros(0)
+    if not values.size or share.max() < PARTICIPATION:
+        return low, "aperiodic at the lower end of the search"
+    shape = vectors[:, int(np.argmax(share))]
+
+    def follow(scale, previous):
+        """The followed mode's shape at `scale`, or None once it is no longer oscillatory."""
+        values, vectors = model.modes(scale)
+        if not values.size:
+            return None
+        similarity = _similarity(previous, vectors)
+        return vectors[:, int(np.argmax(similarity))] if similarity.max() > 0.5 else None
+
+    scale, limit = low, high * 256
+    while scale < limit:
+        following = follow(scale * 1.05, shape)
+        if following is None:
+            break
+        scale, shape = scale * 1.05, following
+    else:
+        return np.nan, "still oscillatory at 256 × the sweep's largest scale"
+    lower, upper = scale, scale * 1.05
+    for _ in range(30):
+        middle = (lower + upper) / 2
+        following = follow(middle, shape)
+        lower, upper, shape = (middle, upper, following) if following is not None else (lower, middle, shape)
+    return upper, ""
+
+
+def critical_damping_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
+    """critical_damping.csv from the study's extremes.csv (the eigenvalues from the model itself)."""
+    return critical_damping_table(plan, read_extremes(results))
+
+
+def critical_damping_table(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
+    """critical_damping.csv: per loading and mode, the free-oscillation and the eigenvalue results."""
+    settings = plan.loaded.study.critical_damping
+    rows = []
+    for loading in settings.loadings:
+        vehicle = plan.loaded.vehicle_for(loading)
+        total = total_damping(vehicle, settings.damping_group)
+        for mode in settings.modes:
+            channel = vehicle.channel(mode.channel)
+            ratios, notes = [], []
+            for scale in settings.scales:
+                case = case_name(loading, mode.name, scale)
+                part = extremes[(extremes["case"] == case) & (extremes["channel"] == mode.channel)]
+                ratio, note = overshoot_ratio(part) if len(part) else (np.nan, f"case {case} did not complete")
+                ratios.append(ratio)
+                notes += [note] if note else []
+            complete = [(s, r) for s, r in zip(settings.scales, ratios, strict=True) if np.isfinite(r)]
+            results = []
+            if complete:
+                scale, low, high, note = from_free_oscillation(
+                    *zip(*complete, strict=True), settings.overshoot_tolerance
+                )
+                results.append(("free_oscillation", scale, low, high, "; ".join(filter(None, [note, *notes]))))
+            eigen, note = from_eigenvalues(
+                vehicle, settings.damping_group, channel, settings.scales[0], settings.scales[-1]
+            )
+            results.append(("eigenvalues", eigen, np.nan, np.nan, note))
+            for method, scale, low, high, note in results:
+                critical = scale * total / 1e3
+                rows.append(
+                    {
+                        "loading": loading,
+                        "mode": mode.name,
+                        "method": method,
+                        "critical_scale": scale,
+                        "critical_total_damping_kNs_per_m": critical,
+                        "recommended_low": settings.recommended[0] * critical,
+                        "recommended_high": settings.recommended[1] * critical,
+                        "bracket_low_scale": low,
+                        "bracket_high_scale": high,
+                        "note": note,
+                    }
+                )
+    return pd.DataFrame(rows, columns=COLUMNS)

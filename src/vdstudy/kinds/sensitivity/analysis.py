@@ -1,0 +1,140 @@
+"""Relative sensitivities of every monitored extreme to every parameter (Polach & Hajžman 2008, eq. 5).
+
+S_j = (y(p0 + Δp_j) − y(p0)) / Δp_j · p_j0 / y(p0). A parameter is a scaling of whole characteristics, so
+Δp_j / p_j0 is the relative step r and S_j = (y(+r) − y0) / (r · y0); central differences use
+(y(+r) − y(−r)) / (2 r · y0). Extremes whose baseline is within `near_zero` of zero are flagged, not divided.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from vdstudy.analysis.extremes import read_extremes
+from vdstudy.analysis.findings import verdict
+from vdstudy.kinds.sensitivity import perturbation_name
+from vdstudy.plan import StudyPlan
+from vdstudy.units import unit_scale
+
+COLUMNS = [
+    "parameter",
+    "channel",
+    "window",
+    "extreme",
+    "unit",
+    "baseline",
+    "perturbed",
+    "perturbed_minus",
+    "relative_step",
+    "scheme",
+    "relative_sensitivity",
+    "flagged",
+    "note",
+]
+EXTREMES = ("min", "max")
+
+
+def _tidy(extremes: pd.DataFrame) -> pd.DataFrame:
+    """extremes.csv → one row per (case, channel, window, extreme) with its value."""
+    long = extremes.melt(
+        id_vars=["case", "channel", "window", "unit"], value_vars=list(EXTREMES), var_name="extreme", value_name="value"
+    )
+    return long.set_index(["case", "channel", "window", "extreme"])
+
+
+def sensitivity_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
+    """sensitivity.csv from the study's extremes.csv."""
+    return sensitivities(plan, read_extremes(results))
+
+
+def sensitivities(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
+    """The sensitivity table of a sensitivity study, main step first, then the step study's other steps.
+
+    Extreme values are in their channel's unit; near_zero [m] is converted to it.
+    """
+    settings = plan.loaded.study.sensitivity
+    values = _tidy(extremes)
+    cases = set(values.index.get_level_values("case"))
+    if "baseline" not in cases:
+        return pd.DataFrame(columns=COLUMNS)  # nothing to compare with; the report lists the failed baseline
+    order = values.loc["baseline"].index  # the study's channel order within windows (before sorting)
+    values = values.sort_index()
+    baseline = values.loc["baseline"]
+    near_zero = settings.near_zero / baseline["unit"].map(lambda unit: unit_scale(unit, "length"))
+    pairs = [(p, settings.relative_step) for p in settings.parameters]
+    if settings.step_study is not None:
+        pairs += [(settings.step_study.parameter, s) for s in settings.step_study.steps]
+    rows = []
+    for parameter, step in dict.fromkeys(pairs):
+        needed = [perturbation_name(parameter, step)]
+        if settings.scheme == "central":
+            needed.append(perturbation_name(parameter, -step))
+        missing = [name for name in needed if name not in cases]
+        y0 = baseline["value"]
+        if missing:  # a failed case: its rows stay, without a value, and say why
+            plus = pd.Series(np.nan, index=y0.index)
+            minus = plus if len(needed) == 2 else None
+        else:
+            plus = values.loc[needed[0], "value"]
+            minus = values.loc[needed[1], "value"] if len(needed) == 2 else None
+        flagged = y0.abs() < near_zero
+        difference = (plus - minus) / 2 if minus is not None else plus - y0
+        sensitivity = (difference / (step * y0)).where(~flagged)
+        frame = (
+            pd.DataFrame(
+                {
+                    "parameter": parameter,
+                    "unit": baseline["unit"],
+                    "baseline": y0,
+                    "perturbed": plus,
+                    "perturbed_minus": minus if minus is not None else np.nan,
+                    "relative_step": step,
+                    "scheme": settings.scheme,
+                    "relative_sensitivity": sensitivity,
+                    "flagged": flagged,
+                    "note": f"case {', '.join(missing)} did not complete" if missing else "",
+                }
+            )
+            .loc[order]
+            .reset_index()
+        )
+        rows.append(frame)
+    return pd.concat(rows, ignore_index=True)[COLUMNS]
+
+
+def main_step(table: pd.DataFrame, plan: StudyPlan) -> pd.DataFrame:
+    """The rows of the study's own relative step (without the step study's extra steps)."""
+    settings = plan.loaded.study.sensitivity
+    return table[
+        (table["relative_step"] == settings.relative_step) & table["parameter"].isin(settings.parameters)
+    ].reset_index(drop=True)
+
+
+def mean_absolute(table: pd.DataFrame, parameters, channels=(), extremes=()) -> float:
+    """Mean |S| over the selected rows (flagged rows excluded)."""
+    rows = table[table["parameter"].isin(parameters)]
+    if channels:
+        rows = rows[rows["channel"].isin(channels)]
+    if extremes:
+        rows = rows[rows["extreme"].isin(extremes)]
+    return float(rows["relative_sensitivity"].abs().mean())
+
+
+def ranking(table: pd.DataFrame, channels=()) -> pd.Series:
+    """Parameters by mean |S| over the selected channels, largest first."""
+    rows = table[table["channel"].isin(channels)] if channels else table
+    return (
+        rows.groupby("parameter")["relative_sensitivity"].apply(lambda s: s.abs().mean()).sort_values(ascending=False)
+    )
+
+
+def check_findings(table: pd.DataFrame, findings) -> list[dict]:
+    """Each finding of the study with both means and whether it holds for this model."""
+    results = []
+    for finding in findings:
+        larger = mean_absolute(table, finding.larger.parameters, finding.larger.channels, finding.larger.extremes)
+        smaller = mean_absolute(table, finding.smaller.parameters, finding.smaller.channels, finding.smaller.extremes)
+        results.append(verdict(finding, larger, smaller))
+    return results

@@ -1,0 +1,93 @@
+"""Kind `sweep`: a full-factorial grid over the speed and damping rates, one case per grid point, metrics each.
+
+Cases: named from the axis labels and values ('beta17.5-speed40'); analysis: sweep.csv, with the rational range
+of the first axis (kinds/sweep/analysis.py).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import replace
+from pathlib import Path
+
+from vdstudy.cases import Case
+from vdstudy.kinds.sweep.settings import Sweep
+from vdstudy.registry import StudyKind
+from vdstudy.scaling import group_rate
+from vdstudy.schema.errors import InputError
+from vdstudy.units import UnitError, to_si, unit_scale
+
+
+def axis_values(axis, loaded) -> list[tuple[float, float, float]]:
+    """(SI value, value in the axis unit, scale factor on the group) for every value of a sweep axis."""
+    dimension = "speed" if axis.kind == "speed" else "damping"
+    unit = unit_scale(axis.unit, dimension)
+    rate = group_rate(loaded.vehicle, axis.group) if axis.kind == "damping_rate" else 1.0
+    return [(to_si(v, dimension), to_si(v, dimension) / unit, to_si(v, dimension) / rate) for v in axis.values]
+
+
+def cases(baseline: Case, loaded) -> list[Case]:
+    """One case per point of the grid, named from the axis labels and values ('beta17.5-speed40')."""
+    axes = loaded.study.sweep.axes
+    grid = []
+    for point in itertools.product(*(axis_values(axis, loaded) for axis in axes)):
+        case = replace(
+            baseline, name="-".join(f"{a.label}{shown:g}" for a, (_, shown, _) in zip(axes, point, strict=True))
+        )
+        for axis, (value, _, scale) in zip(axes, point, strict=True):
+            case = (
+                replace(case, speed=value)
+                if axis.kind == "speed"
+                else replace(case, scales={**case.scales, axis.group: scale})
+            )
+        grid.append(case)
+    return grid
+
+
+def check(path: Path, loaded):
+    """Axis groups exist with one common linear rate, values and units fit the axis, metric channels exist."""
+    settings, vehicle = loaded.study.sweep, loaded.vehicle
+    groups = {g.name: g for g in vehicle.parameter_groups}
+    for k, axis in enumerate(settings.axes):
+        key = f"sweep.axes[{k}]"
+        dimension = "speed" if axis.kind == "speed" else "damping"
+        if axis.kind == "damping_rate":
+            if axis.group not in groups:
+                raise InputError(
+                    f"{path}: {key}.group: {axis.group!r} is not a parameter group of {loaded.vehicle_path}"
+                )
+            laws = [getattr(vehicle.element(m.element), m.law) for m in groups[axis.group].members]
+            if any(law.kind != "linear" for law in laws) or len({law.rate for law in laws}) != 1:
+                raise InputError(f"{path}: {key}.group: {axis.group!r} must hold linear laws of one common rate")
+        try:
+            unit_scale(axis.unit, dimension)
+            for value in axis.values:
+                to_si(value, dimension)
+        except UnitError as exc:
+            raise InputError(f"{path}: {key}: {exc}") from None
+    for k, metric in enumerate(settings.metrics):
+        for i, channel in enumerate(metric.channels):
+            if channel not in loaded.channels:
+                raise InputError(f"{path}: sweep.metrics[{k}].channels[{i}]: {channel!r} is not monitored")
+            if loaded.vehicle.channel(channel).kind != "element_force":
+                raise InputError(
+                    f"{path}: sweep.metrics[{k}].channels[{i}]: {channel!r} is not a force channel; a dynamic "
+                    "coefficient divides by the static force"
+                )
+    if settings.rational is not None and settings.rational not in {m.name for m in settings.metrics}:
+        raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the metrics")
+    return loaded
+
+
+KIND = StudyKind(
+    name="sweep",
+    description="a full-factorial grid over speed and damping rates, with metrics per grid point",
+    settings=Sweep,
+    check=check,
+    cases=cases,
+    scaled_groups=lambda settings: [axis.group for axis in settings.axes if axis.group is not None],
+    analyses={"sweep.csv": "vdstudy.kinds.sweep.analysis:sweep_table"},
+    report="vdstudy.kinds.sweep.report:report_sections",
+    sets_speed=lambda settings: any(axis.kind == "speed" for axis in settings.axes),
+    speed_hint="a sweep axis of kind speed",
+)

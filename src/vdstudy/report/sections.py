@@ -1,0 +1,135 @@
+"""What every study's report reads and shows: its results, what was run, the baseline's table and figure.
+
+A kind's report function (its StudyKind.report) builds on these: `common_sections` for the reference, the
+main case and the accuracy checks, `baseline_sections` for a baseline's Table 1, agreement and time histories.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+from markupsafe import Markup
+
+from vdstudy.analysis.extremes import COLUMNS
+from vdstudy.excitations import excitation_module
+from vdstudy.plan import StudyPlan
+from vdstudy.report.figures import svg_text, time_histories
+from vdstudy.report.tables import accuracy_checks, agreement, extremes_table_html, paper_layout, read_reference
+
+
+@dataclass(frozen=True)
+class Results:
+    """What the workflow wrote for a study: extremes.csv and every case's record (None if absent)."""
+
+    directory: Path
+    extremes: pd.DataFrame
+    records: dict[str, dict | None]
+
+    def completed(self, case: str) -> bool:
+        record = self.records[case]
+        return record is not None and record["status"] == "complete"
+
+    def histories(self, case: str) -> pd.DataFrame:
+        return pd.read_parquet(self.directory / "cases" / f"{case}.parquet")
+
+
+def read_results(plan: StudyPlan, directory: Path) -> Results:
+    """Read extremes.csv (empty if absent: every case failed) and the record of every planned case."""
+    extremes_file = directory / "extremes.csv"
+    extremes = pd.read_csv(extremes_file) if extremes_file.is_file() else pd.DataFrame(columns=COLUMNS)
+    records = {}
+    for case in plan.cases:
+        record_file = directory / "cases" / f"{case.name}.json"
+        records[case.name] = json.loads(record_file.read_text()) if record_file.is_file() else None
+    return Results(directory, extremes, records)
+
+
+def what_was_run(plan: StudyPlan, results: Results) -> dict:
+    """Vehicle, speed (km/h), obstacles (m, mm), solver, the main case's static equilibrium, windows (s)."""
+    study = plan.loaded.study
+    static = study.excitation is not None and study.excitation.kind == "static_load"
+    excitation = excitation_module(study.excitation)
+    main = results.records[plan.main_case] if plan.cases and results.completed(plan.main_case) else None
+    return {
+        "vehicle": plan.loaded.vehicle.name,
+        "vehicle_description": plan.loaded.vehicle.description,
+        "vehicle_file": str(plan.loaded.vehicle_path),
+        "speed_km_per_h": study.speed * 3.6 if study.speed is not None else None,
+        "speed_m_per_s": study.speed,
+        "obstacles": [
+            {
+                "position_m": o.position,
+                "side": o.side,
+                "height_mm": o.profile.height * 1e3,
+                "radius_mm": o.profile.radius * 1e3,
+                "length_mm": o.profile.length * 1e3,
+            }
+            for o in getattr(study.excitation, "obstacles", ())
+        ],
+        "offsets": [o.model_dump() for o in getattr(study.excitation, "offsets", ())],
+        "run_out_m": getattr(study.excitation, "run_out", None),
+        "excitation_text": excitation.describe(study.excitation),
+        "static": static,
+        "duration_s": plan.duration,
+        "solver": study.solver.model_dump(),
+        "kinematics": study.kinematics,
+        "equilibrium": main["static_equilibrium"] if main else None,
+        "windows": plan.windows,
+        "window_definition": excitation.WINDOWS,
+    }
+
+
+def _at_speed(plan: StudyPlan) -> str:
+    speed = plan.loaded.study.speed
+    return f", {speed * 3.6:.1f} km/h" if speed is not None else ""
+
+
+def baseline_sections(plan: StudyPlan, results: Results) -> dict:
+    """A baseline's Table 1 beside the paper's, their agreement, accuracy checks, time-history figure."""
+    channels = [plan.loaded.vehicle.channel(name) for name in plan.loaded.channels]
+    labels = {c.name: c.label or c.name for c in channels}
+    reference = plan.loaded.study.reference
+    paper = read_reference(plan.loaded.reference_path) if reference else None
+    sections = {
+        "main_case": plan.main_case,
+        "reference": reference,
+        "table": None,
+        "agreement": None,
+        "figure": None,
+        "accuracy_checks": accuracy_checks(plan, results.extremes, labels),
+    }
+    if not results.completed(plan.main_case):
+        return sections
+    ours = paper_layout(results.extremes, plan.main_case, plan.loaded.channels)
+    caption = (
+        f"Table 1. Extreme values per obstacle, case {plan.main_case}{_at_speed(plan)}: "
+        "min = largest compression (negative), max = largest rebound (positive)"
+        + (f"; {reference.label}: {reference.file}" if reference else "")
+        + "."
+    )
+    headers = {c.name: f"{labels[c.name]} [{c.unit}]" for c in channels}
+    label = reference.label if reference else ""
+    sections["table"] = Markup(extremes_table_html(ours, paper, headers, label, caption))
+    sections["agreement"] = agreement(ours, paper) if reference else None
+    sections["figure"] = Markup(
+        svg_text(time_histories(results.histories(plan.main_case), channels, plan.windows, f"case {plan.main_case}"))
+    )
+    return sections
+
+
+def inline_svg(figure) -> Markup:
+    """A matplotlib figure as SVG markup for a template."""
+    return Markup(svg_text(figure))
+
+
+def common_sections(plan: StudyPlan, results: Results) -> dict:
+    """What every kind's report shows besides its own sections: the reference, the main case, the checks."""
+    labels = {name: plan.loaded.vehicle.channel(name).label or name for name in plan.loaded.channels}
+    return {
+        "reference": plan.loaded.study.reference,
+        "main_case": plan.main_case,
+        "accuracy_checks": accuracy_checks(plan, results.extremes, labels),
+    }

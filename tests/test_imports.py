@@ -1,0 +1,55 @@
+"""Import contracts: no import cycles, and jobs that only read results never load Drake or scipy's solvers.
+
+The static check is import-linter's (contracts in pyproject.toml); the run-time check imports what each light
+job imports in a fresh interpreter and lists the heavy modules it pulled in (the kinds are found at run time,
+which no static check sees).
+"""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+# scipy's own package is light (pint imports it); its solvers and transforms are not
+HEAVY = (
+    "pydrake",
+    "scipy.optimize",
+    "scipy.integrate",
+    "scipy.fft",
+    "scipy.stats",
+    "vdstudy.model",
+    "vdstudy.simulate",
+)
+
+
+def test_import_contracts_hold():
+    linter = Path(sys.executable).with_name("lint-imports")
+    result = subprocess.run([str(linter)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
+    assert "0 broken" in result.stdout
+
+
+def heavy_modules(code: str) -> list[str]:
+    """The heavy modules a fresh interpreter has loaded after running `code`."""
+    probe = f"{code}\nimport sys\nprint(sorted({{m for m in sys.modules if m.startswith({HEAVY!r})}}))"
+    result = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    return eval(result.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.parametrize(
+    "code",
+    [
+        "import vdstudy.report.index",
+        "import vdstudy.report.render",
+        "import vdstudy.cli",
+        # every kind's light part, and the plan of a study of each kind (what the Snakefile does at parse time)
+        "from vdstudy.registry import registry, study_model; registry(); study_model()",
+        "import glob\nfrom vdstudy.plan import make_plan\nfor f in sorted(glob.glob('studies/*.yaml')): make_plan(f)",
+    ],
+)
+def test_light_jobs_load_no_drake_and_no_solvers(code):
+    heavy = heavy_modules(code)
+    assert heavy == [], heavy[:10]
