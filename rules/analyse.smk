@@ -4,7 +4,8 @@ rule extremes:
         histories=get_case_histories,
         study=get_study_file,  # windows and case list; the cases themselves do not depend on the study file
     output:
-        "results/{study}/extremes.csv",
+        extremes="results/{study}/extremes.csv",
+        metrics="results/{study}/metrics.csv",
     log:
         "logs/extremes/{study}.log",
     params:
@@ -12,7 +13,8 @@ rule extremes:
         results=lambda wildcards: f"results/{wildcards.study}",
     run:
         shell(
-            "{PYTHON:q} -m vdstudy extremes --study {params.study:q} --results {params.results:q} --out {output:q} 2> {log:q}"
+            "{PYTHON:q} -m vdstudy extremes --study {params.study:q} --results {params.results:q} "
+            "--out {output.extremes:q} --metrics {output.metrics:q} 2> {log:q}"
         )
 
 
@@ -20,6 +22,7 @@ rule extremes:
 rule analyse:
     input:
         extremes="results/{study}/extremes.csv",
+        metrics="results/{study}/metrics.csv",
         study=get_study_file,
     output:
         "results/{study}/{analysis}.csv",

@@ -88,10 +88,11 @@ def get_analysis_outputs(wildcards):
     return [f"results/{plan.name}/{f}" for f in kind_of(plan).result_files]
 
 
-# A study whose kind drives its own cases has no planned cases, hence no extremes table.
+# A study whose kind drives its own cases has no planned cases, hence no extremes and metrics tables.
 def get_extremes(wildcards):
     plan = PLANS[wildcards.study]
-    return [] if kind_of(plan).driver else [f"results/{plan.name}/extremes.csv"]
+    tables = ("extremes.csv", "metrics.csv")
+    return [] if kind_of(plan).driver else [f"results/{plan.name}/{t}" for t in tables]
 
 
 def studies_driven_by(kind):

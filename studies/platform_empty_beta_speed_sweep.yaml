@@ -16,6 +16,11 @@ channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_fo
 solver: {integrator: runge_kutta3, accuracy: 1.0e-3, max_step: 5 ms, output_step: 2 ms}
 verify_kinematics: false
 reference: {file: reference/railcar_platform_empty_kdv.csv, label: Igembayev et al. 2017 (Table 4; curve R = 650 m)}
+metrics:
+  - name: kdv
+    kind: dynamic_coefficient
+    channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_force_2_right,
+               wheel_force_3_left, wheel_force_3_right, wheel_force_4_left, wheel_force_4_right]
 sweep:
   axes:
     - kind: damping_rate
@@ -28,10 +33,5 @@ sweep:
       label: speed
       unit: km/h
       values: [40 km/h, 50 km/h, 60 km/h, 70 km/h, 80 km/h, 90 km/h, 100 km/h, 110 km/h, 120 km/h]
-  metrics:
-    - name: kdv
-      kind: dynamic_coefficient
-      channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_force_2_right,
-                 wheel_force_3_left, wheel_force_3_right, wheel_force_4_left, wheel_force_4_right]
   rational: kdv
   rational_tolerance: 0.05

@@ -685,3 +685,27 @@ def test_key_with_a_colon_is_quoted(tmp_path):
     data = _vehicle()
     data["bodies"][0]["mass: kg"] = "1 kg"
     _vehicle_error(tmp_path, data, 'bodies[0]."mass: kg": unknown key')
+
+
+# --- metrics -------------------------------------------------------------------------------------------------
+def test_a_metric_of_an_unknown_kind(tmp_path):
+    metric = {"name": "aw", "kind": "iso2631", "channels": ["tire_force"]}
+    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].kind: unknown metric kind 'iso2631'")
+
+
+def test_a_metric_on_a_channel_not_monitored(tmp_path):
+    metric = {"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}
+    study = _study(metrics=[metric], channels=["suspension_deflection"])
+    _study_error(tmp_path, study, "metrics[0].channels[0]: 'tire_force' is not monitored")
+
+
+def test_a_dynamic_coefficient_of_a_deflection(tmp_path):
+    metric = {"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force", "suspension_deflection"]}
+    _study_error(
+        tmp_path, _study(metrics=[metric]), "metrics[0].channels[1]: 'suspension_deflection' is not a force channel"
+    )
+
+
+def test_metric_names_are_unique_and_not_an_extreme(tmp_path):
+    metric = {"name": "min", "kind": "dynamic_coefficient", "channels": ["tire_force"]}
+    _study_error(tmp_path, _study(metrics=[metric]), "metrics: names must be unique and not 'min' or 'max'")

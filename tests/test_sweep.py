@@ -12,6 +12,7 @@ from tests.conftest import ROOT
 from vdstudy.excitations import road_of
 from vdstudy.excitations.irregularities import FadedProfile
 from vdstudy.kinds.sweep.analysis import rational_range, sweep_table
+from vdstudy.metrics.table import study_metrics
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case, write_case
 
@@ -36,6 +37,7 @@ def sweep_study(write_yaml):
             "channels": ["tire_force", "suspension_deflection"],
             "verify_accuracy": False,
             "verify_kinematics": False,
+            "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}],
             "sweep": {
                 "axes": [
                     {
@@ -47,7 +49,6 @@ def sweep_study(write_yaml):
                     },
                     {"kind": "speed", "label": "speed", "values": ["36 km/h", "72 km/h"], "unit": "km/h"},
                 ],
-                "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}],
                 "rational": "kdv",
             },
         },
@@ -72,6 +73,9 @@ def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_
         write_case(
             histories, record, results / "cases" / f"{case.name}.parquet", results / "cases" / f"{case.name}.json"
         )
+    files = [(results / "cases" / f"{c.name}.parquet", results / "cases" / f"{c.name}.json") for c in plan.cases]
+    metrics = study_metrics(files, plan.loaded.study.metrics)
+    metrics.to_csv(results / "metrics.csv", index=False)  # as the extremes job writes it
     table = sweep_table(plan, results).set_index("case")
     # the coefficient by hand from one case's tire force
     histories = pd.read_parquet(results / "cases/c1.2-speed72.parquet")

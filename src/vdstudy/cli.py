@@ -35,6 +35,7 @@ def _simulate(args) -> int:
 def _extremes(args) -> int:
     from vdstudy.analysis.extremes import study_extremes
     from vdstudy.files import atomic_write
+    from vdstudy.metrics.table import study_metrics
     from vdstudy.plan import make_plan
 
     plan = make_plan(args.study)
@@ -43,6 +44,9 @@ def _extremes(args) -> int:
     complete = [(p, r) for p, r in pairs if json.loads(r.read_text())["status"] == "complete"]
     table = study_extremes(complete)
     atomic_write(Path(args.out), lambda p: table.to_csv(p, index=False, float_format="%.4f"))
+    if args.metrics:
+        metrics = study_metrics(complete, plan.loaded.study.metrics)
+        atomic_write(Path(args.metrics), lambda p: metrics.to_csv(p, index=False))
     return 0
 
 
@@ -120,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     drive.add_argument("--workers", type=int, default=1, help="simulations run in parallel")
     drive.set_defaults(run=_drive)
     for name, run, help_text in (
-        ("extremes", _extremes, "tabulate the extremes of every complete case"),
+        ("extremes", _extremes, "tabulate the extremes (and metrics) of every complete case"),
         ("report", _report, "render the study's HTML report (and its PDF and summary)"),
     ):
         command = study_commands[name] = commands.add_parser(name, help=help_text)
@@ -128,6 +132,7 @@ def main(argv: list[str] | None = None) -> int:
         command.add_argument("--results", required=True)
         command.add_argument("--out", required=True)
         command.set_defaults(run=run)
+    study_commands["extremes"].add_argument("--metrics", help="also write every case's metrics (metrics.csv) here")
     study_commands["report"].add_argument("--pdf", help="also write the report as PDF here")
     study_commands["report"].add_argument("--summary", help="also write the study's summary.json (for the index)")
     index = commands.add_parser("index", help="write the index of the studies' reports")

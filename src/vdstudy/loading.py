@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from vdstudy.metrics import check_metrics
 from vdstudy.registry import study_kind, study_model
 from vdstudy.schema.checks import check_offsets, with_variants
 from vdstudy.schema.errors import InputError, read_yaml, validate_file
@@ -81,6 +82,7 @@ def load_study(path: str | Path) -> LoadedStudy:
         raise InputError(f"{path}: reference.file: {str(loaded.reference_path)!r} does not exist")
     if study.excitation is not None and study.excitation.kind == "initial_offset":
         check_offsets(path, loaded, study.excitation.offsets, "excitation.offsets")
+    check_metrics(path, loaded)
     kind = study_kind(study.kind)
     if study.variant is not None:
         loaded = with_variants(path, loaded, [study.variant], "variant", kind.scaled_groups(study.block()))

@@ -157,6 +157,15 @@ class ChannelGroup(Strict):
     channels: tuple[str, ...] = Field(min_length=1)
 
 
+class MetricSpec(Strict):
+    """A per-case metric the study asks for (vdstudy.metrics): `dynamic_coefficient` = the coefficient of
+    vertical dynamics K_dv of force channels per window, max over the channels of |F − F_static| / F_static."""
+
+    name: str = Field(description="its name in metrics.csv and the reports, e.g. 'kdv'")
+    kind: str = Field(description="the metric kind, one of vdstudy.metrics.METRICS: dynamic_coefficient")
+    channels: tuple[str, ...] = Field(min_length=1)
+
+
 class StudyFields(Strict):
     """What every study file says, whatever its kind; `vdstudy.kinds.study_model()` adds `kind:` and the block of
     every registered kind (e.g. `sensitivity:`) to make the model a study file is validated against."""
@@ -178,12 +187,21 @@ class StudyFields(Strict):
         description="element geometry from the design configuration (fast) or the current one (docs/physics.md)",
     )
     reference: ReferenceTable | None = None
+    metrics: tuple[MetricSpec, ...] = Field(default=(), description="per-case metrics besides the extremes")
     verify_accuracy: bool = Field(
         default=True, description="also rerun every case at 10× tighter accuracy to state the numerical error"
     )
     verify_kinematics: bool = Field(
         default=True, description="also rerun linearized cases with exact kinematics to state that error"
     )
+
+    @model_validator(mode="after")
+    def _unique_metrics(self):
+        names = [m.name for m in self.metrics]
+        duplicated = sorted({n for n in names if names.count(n) > 1} | {n for n in names if n in ("min", "max")})
+        if duplicated:
+            raise ValueError(f"metrics: names must be unique and not 'min' or 'max' (the extremes); got {duplicated}")
+        return self
 
     @property
     def driven(self) -> bool:

@@ -1,7 +1,7 @@
-"""Kind `sweep`: a full-factorial grid over the speed and damping rates, one case per grid point, metrics each.
+"""Kind `sweep`: a full-factorial grid over the speed and damping rates, one case per grid point.
 
-Cases: named from the axis labels and values ('beta17.5-speed40'); analysis: sweep.csv, with the rational range
-of the first axis (kinds/sweep/analysis.py).
+Cases: named from the axis labels and values ('beta17.5-speed40'); analysis: sweep.csv, the study's metrics per
+grid point, with the rational range of the first axis (kinds/sweep/analysis.py).
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def cases(baseline: Case, loaded) -> list[Case]:
 
 
 def check(path: Path, loaded):
-    """Axis groups exist with one common linear rate, values and units fit the axis, metric channels exist."""
+    """Axis groups exist with one common linear rate, values and units fit the axis, `rational` is a metric."""
     settings, vehicle = loaded.study.sweep, loaded.vehicle
     groups = {g.name: g for g in vehicle.parameter_groups}
     for k, axis in enumerate(settings.axes):
@@ -65,17 +65,8 @@ def check(path: Path, loaded):
                 to_si(value, dimension)
         except UnitError as exc:
             raise InputError(f"{path}: {key}: {exc}") from None
-    for k, metric in enumerate(settings.metrics):
-        for i, channel in enumerate(metric.channels):
-            if channel not in loaded.channels:
-                raise InputError(f"{path}: sweep.metrics[{k}].channels[{i}]: {channel!r} is not monitored")
-            if loaded.vehicle.channel(channel).kind != "element_force":
-                raise InputError(
-                    f"{path}: sweep.metrics[{k}].channels[{i}]: {channel!r} is not a force channel; a dynamic "
-                    "coefficient divides by the static force"
-                )
-    if settings.rational is not None and settings.rational not in {m.name for m in settings.metrics}:
-        raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the metrics")
+    if settings.rational is not None and settings.rational not in {m.name for m in loaded.study.metrics}:
+        raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the study's metrics")
     return loaded
 
 

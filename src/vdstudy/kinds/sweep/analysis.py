@@ -1,10 +1,7 @@
-"""A full-factorial sweep: one row per case with its axis values and metrics (sweep.csv).
+"""A full-factorial sweep: one row per case with its axis values, status and the study's metrics (sweep.csv).
 
-dynamic_coefficient: max over the metric's channels and the window of |F(t) − F_static| / |F_static|, with
-F_static the value at t = 0 (every run starts from the static equilibrium on a level track). With wheel-rail
-forces this is the coefficient of vertical dynamics K_dv of the CIS wagon norms (dynamic increment of the
-vertical wheel force over the static one; "Нормы для расчета и проектирования вагонов железных дорог МПС
-колеи 1520 мм", 1996).
+A metric's value is its value in the case's first window (metrics.csv, vdstudy.metrics); for the coefficient of
+vertical dynamics on a random track that is the run after the fade-in.
 """
 
 from __future__ import annotations
@@ -16,23 +13,15 @@ import numpy as np
 import pandas as pd
 
 from vdstudy.kinds.sweep import axis_values
+from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
 
 
-def dynamic_coefficient(histories: pd.DataFrame, channels, start: float) -> float:
-    """max over channels and t ≥ start of |F(t) − F(0)| / |F(0)|."""
-    inside = histories["time_s"].to_numpy() >= start
-    values = []
-    for channel in channels:
-        series = histories[channel].to_numpy()
-        values.append(np.max(np.abs(series[inside] - series[0])) / abs(series[0]))
-    return float(max(values))
-
-
 def sweep_table(plan: StudyPlan, results: Path) -> pd.DataFrame:
-    """sweep.csv of a sweep study from its cases' time histories (results/<study>/cases)."""
+    """sweep.csv of a sweep study from its cases' records and metrics.csv."""
     settings = plan.loaded.study.sweep
     shown = [[v for _, v, _ in axis_values(axis, plan.loaded)] for axis in settings.axes]
+    metrics = read_metrics(results).set_index(["case", "metric", "window"])["value"]
     main = [c for c in plan.cases if c.check is None]
     rows = []
     for index, case in enumerate(main):
@@ -41,10 +30,9 @@ def sweep_table(plan: StudyPlan, results: Path) -> pd.DataFrame:
         record = json.loads((results / "cases" / f"{case.name}.json").read_text())
         row["status"] = record["status"]
         if record["status"] == "complete":
-            histories = pd.read_parquet(results / "cases" / f"{case.name}.parquet")
-            start = record["windows"][0]["start"]
-            for metric in settings.metrics:
-                row[metric.name] = dynamic_coefficient(histories, metric.channels, start)
+            window = record["windows"][0]["name"]
+            for metric in plan.loaded.study.metrics:
+                row[metric.name] = metrics[(case.name, metric.name, window)]
         rows.append(row)
     return pd.DataFrame(rows)
 

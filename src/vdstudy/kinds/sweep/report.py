@@ -46,12 +46,13 @@ def heat_map(frame: pd.DataFrame, title: str, row_label: str, column_label: str)
 
 
 def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
-    settings = plan.loaded.study.sweep
+    """Per metric of the study its grid table and heat map; the reference grid and its rational range."""
+    settings, study_metrics = plan.loaded.study.sweep, plan.loaded.study.metrics
     axes = settings.axes
     row_label = f"{axes[0].label} [{axes[0].unit}]"
     column_label = f"{axes[1].label} [{axes[1].unit}]" if len(axes) > 1 else ""
     metrics = []
-    for k, metric in enumerate(settings.metrics):
+    for k, metric in enumerate(study_metrics):
         frame = grid(table, plan, metric.name)
         caption = f"Table {k + 1}. {metric.name} over {row_label}" + (
             f" (rows) and {column_label} (columns)" if column_label else ""
@@ -72,7 +73,7 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
         chosen = means[means <= means.min() * (1 + settings.rational_tolerance)]
         reference = {
             "label": plan.loaded.study.reference.label,
-            "table": grid_html(paper, f"{plan.loaded.study.reference.label}: {settings.metrics[0].name}, same layout"),
+            "table": grid_html(paper, f"{plan.loaded.study.reference.label}: {study_metrics[0].name}, same layout"),
             "rational": {
                 "best": float(means.idxmin()),
                 "low": float(chosen.index.min()),

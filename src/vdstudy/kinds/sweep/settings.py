@@ -1,4 +1,4 @@
-"""The `sweep:` block of a study: the axes of a full-factorial grid and the metrics of every grid point."""
+"""The `sweep:` block of a study: the axes of a full-factorial grid (the study's metrics are tabulated per point)."""
 
 from __future__ import annotations
 
@@ -25,19 +25,9 @@ class SweepAxis(Strict):
         return self
 
 
-class Metric(Strict):
-    """A result per case: `dynamic_coefficient` = max over the channels and the window (after the fade-in) of
-    |F − F_static| / F_static, the coefficient of vertical dynamics of the CIS wagon norms; force channels only."""
-
-    name: str
-    kind: Literal["dynamic_coefficient"]
-    channels: tuple[str, ...] = Field(min_length=1)
-
-
 class Sweep(Strict):
-    """A full-factorial grid over the axes; one case per grid point; metrics per case."""
+    """A full-factorial grid over the axes; one case per grid point; the study's `metrics:` per case."""
 
     axes: tuple[SweepAxis, ...] = Field(min_length=1, max_length=2)
-    metrics: tuple[Metric, ...] = Field(min_length=1)
     rational: str | None = Field(default=None, description="metric whose best rows give the rational range")
     rational_tolerance: float = Field(default=0.05, gt=0, description="within this fraction of the best mean")

@@ -1,0 +1,39 @@
+"""Per-case metrics: named scalars with units computed from one case's time histories and record.
+
+Every study may list `metrics:` (any kind may use them: a sweep grids them, the reports tabulate them); the
+extremes of every monitored channel in every window are always there. The `extremes` job writes them all, for
+every complete case, to results/<study>/metrics.csv: `case, metric, channel, window, value, unit` (full
+precision). A metric kind is one module of this package with
+
+- `check(path, loaded, spec, key)`: raise InputError for a spec that does not fit the study (after the core
+  checked that its channels are monitored);
+- `compute(histories, record, spec)` → rows (channel, window, value, unit), one per window at least;
+
+and its name in METRICS (docs/extending.md, "How to add a metric"). The table is built by
+vdstudy.metrics.table.
+"""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+from vdstudy.schema.checks import check_monitored
+from vdstudy.schema.errors import InputError
+
+METRICS = ("dynamic_coefficient",)  # the metric kinds a study may ask for, each a module of this package
+
+
+def metric_module(kind: str):
+    """The module computing metric kind `kind` (imported when a study asks for it)."""
+    return importlib.import_module(f"{__name__}.{kind}")
+
+
+def check_metrics(path: Path, loaded) -> None:
+    """Each of the study's metrics is of a known kind, on monitored channels, and fits its kind."""
+    for k, spec in enumerate(loaded.study.metrics):
+        key = f"metrics[{k}]"
+        if spec.kind not in METRICS:
+            raise InputError(f"{path}: {key}.kind: unknown metric kind {spec.kind!r}; {list(METRICS)} are known")
+        check_monitored(path, loaded, spec.channels, f"{key}.channels")
+        metric_module(spec.kind).check(path, loaded, spec, key)

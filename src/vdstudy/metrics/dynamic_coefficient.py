@@ -1,0 +1,44 @@
+"""Metric kind `dynamic_coefficient`: the coefficient of vertical dynamics K_dv of force channels, per window.
+
+K_dv = max over the metric's channels and the window of |F(t) − F_static| / |F_static|, with F_static the value at
+t = 0 (every run starts from the static equilibrium on a level track); the window runs from its start to the end
+of the run. With wheel-rail forces this is the coefficient of vertical dynamics of the CIS wagon norms (dynamic
+increment of the vertical wheel force over the static one; "Нормы для расчета и проектирования вагонов
+железных дорог МПС колеи 1520 мм", 1996). The row's channel is the one where the maximum occurs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from vdstudy.schema.errors import InputError
+
+
+def check(path: Path, loaded, spec, key: str) -> None:
+    """Force channels only: the coefficient divides by the static force."""
+    for i, channel in enumerate(spec.channels):
+        if loaded.vehicle.channel(channel).kind != "element_force":
+            raise InputError(
+                f"{path}: {key}.channels[{i}]: {channel!r} is not a force channel; a dynamic coefficient divides "
+                "by the static force"
+            )
+
+
+def coefficient(histories: pd.DataFrame, channel: str, start: float) -> float:
+    """max over t ≥ start [s] of |F(t) − F(0)| / |F(0)| of one channel."""
+    inside = histories["time_s"].to_numpy() >= start
+    series = histories[channel].to_numpy()
+    return float(np.max(np.abs(series[inside] - series[0])) / abs(series[0]))
+
+
+def compute(histories: pd.DataFrame, record: dict, spec) -> list[tuple]:
+    """(channel of the maximum, window, K_dv, '-') for every window of the case."""
+    rows = []
+    for window in record["windows"]:
+        values = [coefficient(histories, channel, window["start"]) for channel in spec.channels]
+        largest = int(np.argmax(values))
+        rows.append((spec.channels[largest], window["name"], values[largest], "-"))
+    return rows

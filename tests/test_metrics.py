@@ -1,0 +1,53 @@
+"""Per-case metrics (vdstudy.metrics): the extremes and the coefficient of vertical dynamics of one case, against
+the extremes table and a computation by hand from the time histories."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from vdstudy.analysis.extremes import case_extremes
+from vdstudy.metrics.table import COLUMNS, case_metrics
+from vdstudy.schema.study import MetricSpec
+
+RECORD = {
+    "case": {"name": "baseline"},
+    "windows": [{"name": "obstacle_1", "start": 0.0, "end": 1.0}, {"name": "obstacle_2", "start": 1.0, "end": 2.0}],
+    "channels": {"left": {"unit": "kN"}, "right": {"unit": "kN"}},
+}
+
+
+def histories() -> pd.DataFrame:
+    """Two wheel forces from a static 10 kN: the left one peaks at 13 kN in the first window, the right one
+    drops to 4 kN in the second."""
+    time = np.linspace(0.0, 2.0, 201)
+    left = 10.0 + 3.0 * np.exp(-(((time - 0.5) / 0.05) ** 2))
+    right = 10.0 - 6.0 * np.exp(-(((time - 1.5) / 0.05) ** 2))
+    return pd.DataFrame({"time_s": time, "left": left, "right": right})
+
+
+def test_the_extremes_are_those_of_the_extremes_table():
+    metrics = case_metrics(histories(), RECORD, [])
+    assert list(metrics.columns) == COLUMNS
+    table = case_extremes(histories(), RECORD)
+    for extreme in ("min", "max"):
+        ours = metrics[metrics["metric"] == extreme].reset_index(drop=True)
+        assert list(ours["channel"]) == list(table["channel"]) and list(ours["window"]) == list(table["window"])
+        assert ours["value"].to_numpy() == pytest.approx(table[extreme].to_numpy(), abs=0)
+
+
+def test_the_dynamic_coefficient_per_window_by_hand():
+    spec = MetricSpec(name="kdv", kind="dynamic_coefficient", channels=("left", "right"))
+    metrics = case_metrics(histories(), RECORD, [spec])
+    kdv = metrics[metrics["metric"] == "kdv"].set_index("window")
+    # window 1 runs to the end of the run: the right wheel's 6 kN drop from 10 kN is the largest, 0.6
+    assert kdv.loc["obstacle_1", "value"] == pytest.approx(0.6, rel=1e-9)
+    assert kdv.loc["obstacle_1", "channel"] == "right"
+    # window 2 (t ≥ 1 s) no longer sees the left wheel's peak: again the right wheel
+    assert kdv.loc["obstacle_2", "value"] == pytest.approx(0.6, rel=1e-9)
+    only_left = case_metrics(histories(), RECORD, [spec.model_copy(update={"channels": ("left",)})])
+    left = only_left[only_left["metric"] == "kdv"].set_index("window")["value"]
+    assert left["obstacle_1"] == pytest.approx(0.3, rel=1e-9)  # 3 kN over the static 10 kN
+    assert left["obstacle_2"] == pytest.approx(3.0 * np.exp(-((0.5 / 0.05) ** 2)) / 10.0, abs=1e-12)  # its tail
+    assert set(kdv["unit"]) == {"-"}
