@@ -69,7 +69,7 @@ def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_
     results = tmp_path / "results"
     for case in plan.cases:
         histories, record = run_case(plan, case)
-        assert record["duration_s"] == pytest.approx(300.0 / plan.speed(case))
+        assert record["duration_s"] == pytest.approx(300.0 / case.speed) == pytest.approx(case.duration)
         write_case(
             histories, record, results / "cases" / f"{case.name}.parquet", results / "cases" / f"{case.name}.json"
         )

@@ -6,8 +6,31 @@ from dataclasses import dataclass, field
 
 
 @dataclass(frozen=True)
+class Window:
+    """An interval of a case's run over which extremes are taken (e.g. one obstacle, the whole free decay)."""
+
+    name: str
+    start: float  # s
+    end: float  # s
+
+
+@dataclass(frozen=True)
+class Offset:
+    """An initial offset of one joint coordinate from the static equilibrium, e.g. ('body', 'bounce', '20 mm')."""
+
+    joint: str
+    coordinate: str
+    offset: str  # with its unit
+
+
+@dataclass(frozen=True)
 class Case:
-    """One simulation of a study: solver accuracy, element kinematics and parameter-group scale factors."""
+    """One simulation of a study, fully resolved: solver accuracy, element kinematics, parameter-group scale
+    factors, the vehicle variant, the speed, the run length, the extreme-value windows and the initial offsets.
+
+    A kind creates its cases from the study's baseline case; `vdstudy.plan.resolved` then fills in speed,
+    duration, windows and offsets from the study, so every consumer reads them here.
+    """
 
     name: str
     accuracy: float
@@ -18,16 +41,10 @@ class Case:
     scales: dict[str, float] = field(default_factory=dict)
     check_of: str | None = None  # the case this one reruns with `check` changed
     check: str | None = None  # "accuracy": 10× tighter accuracy; "kinematics": exact kinematics
+    duration: float = 0.0  # s: the run length (a static load: its load factors 0-1)
+    windows: tuple[Window, ...] = ()
+    offsets: tuple[Offset, ...] = ()  # from its kind (e.g. its mode's) or the study's initial_offset excitation
 
     def describe_check(self) -> str:
         """What a check case changes, in words (for reports)."""
         return {"accuracy": f"at accuracy {self.accuracy:.0e}", "kinematics": "with exact kinematics"}[self.check]
-
-
-@dataclass(frozen=True)
-class Window:
-    """An interval of a case's run over which extremes are taken (e.g. one obstacle, the whole free decay)."""
-
-    name: str
-    start: float  # s
-    end: float  # s

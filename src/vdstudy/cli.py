@@ -97,7 +97,7 @@ def _check(args) -> int:
 
     for path in args.studies:
         plan = make_plan(path)
-        durations = [plan.timing(case)[0] for case in plan.cases]
+        durations = [case.duration for case in plan.cases]
         print(f"{path}: study {plan.name!r}, {len(plan.cases)} cases, {sum(durations):.1f} s simulated in all")
     return 0
 

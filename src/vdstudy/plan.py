@@ -7,7 +7,7 @@ import json
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
-from vdstudy.cases import Case, Window
+from vdstudy.cases import Case, Offset, Window
 from vdstudy.excitations import excitation_module
 from vdstudy.excitations.initial_offset import free_oscillation
 from vdstudy.loading import LoadedStudy, load_study
@@ -19,7 +19,8 @@ CHECK_SUFFIX = {"accuracy": "-tight", "kinematics": "-exact"}
 
 @dataclass(frozen=True)
 class StudyPlan:
-    """A loaded study and its cases; `duration` [s] and `windows` are those of the first case."""
+    """A loaded study and its resolved cases; `duration` [s] and `windows` are the main case's (without planned
+    cases, e.g. an identification's, those of the study at its speed)."""
 
     loaded: LoadedStudy
     cases: tuple[Case, ...]
@@ -30,21 +31,15 @@ class StudyPlan:
     def name(self) -> str:
         return self.loaded.name
 
-    def timing(self, case: Case) -> tuple[float, tuple[Window, ...]]:
-        """Duration [s] and windows of one case (a sweep's speed changes them)."""
-        return _duration_and_windows(self.loaded, case.speed or self.loaded.study.speed)
+    @property
+    def speed(self) -> float | None:
+        """The speed [m/s] of every case, or None where the cases differ (a speed sweep) or have none."""
+        speeds = {case.speed for case in self.cases} or {self.loaded.study.speed}
+        return speeds.pop() if len(speeds) == 1 else None
 
-    def speed(self, case: Case) -> float | None:
-        return case.speed or self.loaded.study.speed
-
-    def initial_offsets(self, case: Case) -> tuple:
-        """The CoordinateOffset entries a case starts from: its kind's (e.g. a mode's), the study's
-        initial_offset, or none."""
-        own = study_kind(self.loaded.study.kind).offsets(self.loaded, case)
-        if own is not None:
-            return own
-        excitation = self.loaded.study.excitation
-        return excitation.offsets if excitation.kind == "initial_offset" else ()
+    def resolved(self, case: Case) -> Case:
+        """`case` with its speed, duration, windows and initial offsets filled in (see `resolved`)."""
+        return resolved(self.loaded, case)
 
     @property
     def main_case(self) -> str | None:
@@ -64,13 +59,7 @@ class StudyPlan:
         the sensitivity block beyond the case's scales, ...) does not rerun the case.
         """
         simulated = self.loaded.study.model_dump(mode="json", include={"speed", "excitation", "solver"})
-        start = {
-            "initial_offsets": [o.model_dump(mode="json") for o in self.initial_offsets(case)],
-            "duration_s": self.timing(case)[0],
-        }
-        return json.dumps(
-            {"case": asdict(case), "channels": self.loaded.channels, **simulated, **start}, sort_keys=True
-        )
+        return json.dumps({"case": asdict(case), "channels": self.loaded.channels, **simulated}, sort_keys=True)
 
     def case_input_files(self) -> list[Path]:
         """The files every case's result depends on besides its fingerprint: the vehicle file and its tables."""
@@ -94,6 +83,24 @@ def _duration_and_windows(loaded: LoadedStudy, speed: float | None) -> tuple[flo
     return excitation_module(excitation).timing(excitation, speed, loaded.vehicle)
 
 
+def resolved(loaded: LoadedStudy, case: Case) -> Case:
+    """`case` with the study's speed unless it has its own (a sweep's), the duration and windows of the study's
+    excitation at that speed, and the initial offsets of its kind (e.g. its mode's) or of the excitation."""
+    speed = case.speed or loaded.study.speed
+    duration, windows = _duration_and_windows(loaded, speed)
+    offsets = study_kind(loaded.study.kind).offsets(loaded, case)
+    if offsets is None:
+        excitation = loaded.study.excitation
+        offsets = excitation.offsets if excitation.kind == "initial_offset" else ()
+    return replace(
+        case,
+        speed=speed,
+        duration=duration,
+        windows=windows,
+        offsets=tuple(Offset(o.joint, o.coordinate, o.offset) for o in offsets),
+    )
+
+
 def make_plan(path: str | Path) -> StudyPlan:
     """Load the study file at `path` and expand it into its cases: its kind's main cases, then the checks of
     the first (10× tighter accuracy, exact kinematics); the kind checks what needs the plan."""
@@ -101,9 +108,9 @@ def make_plan(path: str | Path) -> StudyPlan:
     study = loaded.study
     kind = study_kind(study.kind)
     baseline = Case(name="baseline", accuracy=study.solver.accuracy, kinematics=study.kinematics, variant=study.variant)
-    main = kind.cases(baseline, loaded)
+    main = [resolved(loaded, case) for case in kind.cases(baseline, loaded)]
     cases = main + check_cases(main[:1], study)
-    duration, windows = _duration_and_windows(loaded, (cases[0].speed if cases else None) or study.speed)
+    duration, windows = (main[0].duration, main[0].windows) if main else _duration_and_windows(loaded, study.speed)
     plan = StudyPlan(loaded=loaded, cases=tuple(cases), duration=duration, windows=windows)
     if kind.check_plan is not None:
         resolve(kind.check_plan)(plan)

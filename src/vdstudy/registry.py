@@ -21,6 +21,7 @@ from typing import Any, Literal
 
 from pydantic import Field, create_model, model_validator
 
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.study import StudyFields
 
 ENTRY_POINT_GROUP = "vdstudy.kinds"
@@ -147,17 +148,17 @@ def _kind_validators(kinds: dict[str, StudyKind]) -> dict:
             exceptions = "; ".join(f"kind {kind.name} {kind.starts_itself}" for kind in starting)
             raise ValueError(f"excitation: required, except for {exceptions}")
         if study.driven and study.speed is None and not kinds[study.kind].sets_speed(study.block()):
-            raise ValueError(f"speed is required to drive a track{speed_hints}")
+            raise LocatedError(("speed",), f"speed is required to drive a track{speed_hints}")
         if study.speed is not None and study.speed <= 0:
-            raise ValueError("speed must be positive")
+            raise LocatedError(("speed",), "speed must be positive")
         return study
 
     def kind_block(study):
         for kind in with_settings:
             if study.kind == kind.name and getattr(study, kind.name) is None:
-                raise ValueError(f"kind {kind.name} needs a {kind.name}: block (see docs/studies.md)")
+                raise LocatedError(("kind",), f"kind {kind.name} needs a {kind.name}: block (see docs/studies.md)")
             if study.kind != kind.name and getattr(study, kind.name) is not None:
-                raise ValueError(f"a {kind.name}: block belongs to kind {kind.name}, not {study.kind}")
+                raise LocatedError((kind.name,), f"a {kind.name}: block belongs to kind {kind.name}, not {study.kind}")
         return study
 
     return {

@@ -97,7 +97,7 @@ def integrate(
 def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):
     """(times, states, static q, how the equilibrium was solved, statistics) of the run from static equilibrium."""
     equilibrium = solve_static_equilibrium(system)
-    x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, plan.initial_offsets(case)))
+    x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, case.offsets))
     times, states, statistics = integrate(system, x0, duration, plan.loaded.study.solver, case.accuracy)
     statics = {
         "method": f"solved: {equilibrium.method}",
@@ -112,9 +112,9 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     (`vdstudy.static_load`; the load factor in place of time). Returns (histories, record)."""
     wall0, cpu0 = time.perf_counter(), time.process_time()
     study = plan.loaded.study
+    case = plan.resolved(case)  # a case made by hand (tests, benches) gets its speed, run length and offsets
     vehicle = scaled_vehicle(plan.loaded.vehicle_for(case.variant), case.scales)
-    duration, windows = plan.timing(case)
-    speed = plan.speed(case)
+    duration, windows, speed = case.duration, case.windows, case.speed
     system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics)
     sim0 = time.perf_counter()
     if study.excitation is not None and study.excitation.kind == "static_load":

@@ -23,8 +23,6 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from vdstudy.model.plant import PlantModel
 from vdstudy.schema.vehicle import WORLD, AppliedLoad, Attachment, JointSpring, TireContact, Vehicle
 
-UP = np.array([0.0, 0.0, 1.0])
-
 
 @dataclass(frozen=True)
 class PointPair:

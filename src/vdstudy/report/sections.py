@@ -57,8 +57,8 @@ def what_was_run(plan: StudyPlan, results: Results) -> dict:
         "vehicle": plan.loaded.vehicle.name,
         "vehicle_description": plan.loaded.vehicle.description,
         "vehicle_file": str(plan.loaded.vehicle_path),
-        "speed_km_per_h": study.speed * 3.6 if study.speed is not None else None,
-        "speed_m_per_s": study.speed,
+        "speed_km_per_h": plan.speed * 3.6 if plan.speed is not None else None,
+        "speed_m_per_s": plan.speed,
         "obstacles": [
             {
                 "position_m": o.position,
@@ -83,8 +83,7 @@ def what_was_run(plan: StudyPlan, results: Results) -> dict:
 
 
 def _at_speed(plan: StudyPlan) -> str:
-    speed = plan.loaded.study.speed
-    return f", {speed * 3.6:.1f} km/h" if speed is not None else ""
+    return f", {plan.speed * 3.6:.1f} km/h" if plan.speed is not None else ""
 
 
 def baseline_sections(plan: StudyPlan, results: Results) -> dict:

@@ -17,6 +17,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Discriminator, Field, ValidationInfo, field_validator, model_validator
 
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import Strict, _scalar
 from vdstudy.units import UnitError, unit_scale
 
@@ -77,13 +78,16 @@ def check_table(argument: np.ndarray, value: np.ndarray, where: str) -> None:
 
 
 def _make_role_models(role: str):
+    """The force-law models of one role (spring, damper, torsional ones), their units from ROLES, as one
+    discriminated union on `kind`: linear, bilinear, table, and for dampers coulomb."""
     argument_dim, value_dim, rate_dim = ROLES[role]
     Argument, Value, Rate = _scalar(argument_dim), _scalar(value_dim), _scalar(rate_dim)
     title = "".join(part.capitalize() for part in role.split("_"))
 
     class Linear(Strict):
-        __qualname__ = f"{title}Linear"
         """value = preload + rate · argument."""
+
+        __qualname__ = f"{title}Linear"
 
         kind: Literal["linear"]
         rate: Rate = Field(description=f"{rate_dim.replace('_', ' ')}, must be ≥ 0")
@@ -104,18 +108,23 @@ def _make_role_models(role: str):
             return self.model_copy(update={"rate": self.rate * factor, "preload": self.preload * factor})
 
     class Point(Strict):
+        """One point of a characteristic: the value `force` at the argument `x`."""
+
         __qualname__ = f"{title}Point"
         x: Argument
         force: Value
 
     class Side(Strict):
+        """One side of a bilinear characteristic: origin → knee → reference."""
+
         __qualname__ = f"{title}Side"
         knee: Point = Field(description="the 'significant point' near zero, e.g. ±0.05 m/s")
         reference: Point = Field(description="the datasheet point, e.g. ±0.5 m/s; extrapolated beyond")
 
     class Bilinear(Strict):
-        __qualname__ = f"{title}Bilinear"
         """Two straight pieces on each side of zero: origin → knee → reference, extrapolated linearly."""
+
+        __qualname__ = f"{title}Bilinear"
 
         kind: Literal["bilinear"]
         compression: Side
@@ -152,8 +161,9 @@ def _make_role_models(role: str):
             return self.model_copy(update={part: side})
 
     class Table(Strict):
-        __qualname__ = f"{title}Table"
         """A CSV file 'argument [unit],value [unit]', path relative to the vehicle file; linear extrapolation."""
+
+        __qualname__ = f"{title}Table"
 
         kind: Literal["table"]
         file: str
@@ -174,8 +184,11 @@ def _make_role_models(role: str):
             if self.argument:  # a copy made by a study (scaled), already loaded
                 return self
             base = Path((info.context or {}).get("base_dir", "."))
-            x, f = read_table_file(base / self.file, argument_dim, value_dim)
-            check_table(x, f, f"table file {str(base / self.file)!r}")
+            try:
+                x, f = read_table_file(base / self.file, argument_dim, value_dim)
+                check_table(x, f, f"table file {str(base / self.file)!r}")
+            except ValueError as exc:
+                raise LocatedError(("file",), str(exc)) from None
             object.__setattr__(self, "argument", tuple(x))
             object.__setattr__(self, "value", tuple(f))
             return self
@@ -205,7 +218,7 @@ def _make_role_models(role: str):
         @model_validator(mode="after")
         def _positive(self):
             if self.friction <= 0 or self.regularization <= 0:
-                raise ValueError("friction and regularization must be positive")
+                raise LocatedError(("friction",), "friction and regularization must be positive")
             return self
 
         def as_table(self):

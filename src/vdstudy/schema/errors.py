@@ -14,6 +14,15 @@ class InputError(ValueError):
     """Invalid input file: the message names the file, the key and what is wrong."""
 
 
+class LocatedError(ValueError):
+    """A validator's failure that says where it is: `key`, the key path below the model being validated
+    (e.g. ('joints', 2, 'parent') of a vehicle). The message lines put it after the model's own location."""
+
+    def __init__(self, key: tuple, message: str):
+        super().__init__(message)
+        self.key = tuple(key)
+
+
 def _walk(loc: tuple, data) -> tuple[list, object]:
     """The user's key path of a pydantic error location, and the part of the file it points at.
 
@@ -49,76 +58,6 @@ def _format_path(parts: list) -> str:
         key = part if re.fullmatch(r"[\w+-]+", part) else json.dumps(part)  # e.g. "a: b", "\u2028"
         path += f".{key}" if path else key
     return path or "(top level)"
-
-
-# Vehicle-level cross-checks name what they are about: "joint 'front': parent 'x' is not a body".
-_SECTIONS = {
-    "body": "bodies",
-    "joint": "joints",
-    "force element": "force_elements",
-    "channel": "channels",
-    "parameter group": "parameter_groups",
-    "variant": "variants",
-}
-_NAMED = re.compile(r"^(?P<what>body|joint|force element|channel|parameter group|variant) '(?P<name>[^']*)'")
-_TWICE = re.compile(r"^(?P<section>[a-z_]+): the name '(?P<name>[^']*)' is used twice")
-_RESERVED = re.compile(r"^'(?P<name>[^']*)' is reserved and cannot name a body")
-
-
-def _find_value(node, value, parts: list) -> list | None:
-    """Key path below `node` of the first string equal to `value` (names excluded)."""
-    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
-    for key, child in items:
-        if key == "name":
-            continue
-        if child == value:
-            return [*parts, key]
-        found = _find_value(child, value, [*parts, key])
-        if found:
-            return found
-    return None
-
-
-def _index_of(data: dict, section: str, name: str, last: bool = False) -> int | None:
-    items = data.get(section)
-    if not isinstance(items, list):
-        return None
-    hits = [i for i, item in enumerate(items) if isinstance(item, dict) and item.get("name") == name]
-    return (hits[-1] if last else hits[0]) if hits else None
-
-
-def _refine(parts: list, node, message: str, data) -> tuple[list, str]:
-    """Point a model-level message at the key it is about; strip what the key path then says."""
-    if not parts and isinstance(data, dict):
-        if match := _TWICE.match(message):
-            i = _index_of(data, match["section"], match["name"], last=True)
-            if i is not None:
-                return [match["section"], i, "name"], message[match.end("section") + 2 :]
-        if match := _RESERVED.match(message):
-            i = _index_of(data, "bodies", match["name"])
-            if i is not None:
-                return ["bodies", i, "name"], message
-        if match := _NAMED.match(message):
-            section = _SECTIONS[match["what"]]
-            i = _index_of(data, section, match["name"])
-            if i is not None:
-                item = data[section][i]
-                # the key holding the last value the message quotes, e.g. parent 'chassis' → .parent
-                found = [_find_value(item, q, []) for q in re.findall(r"'([^']*)'", message[match.end() :])]
-                below = next((f for f in reversed(found) if f), [])
-                return [section, i, *below], message
-        first = message.split(" ", 1)[0]
-        if (first in data and first in _SECTIONS.values()) or message.startswith(f"{first} is required"):
-            return [first], message
-        if (block := re.search(r"\b([a-z_]+): block", message)) and block[1] in data:  # "a sensitivity: block ..."
-            return [block[1]], message
-    if isinstance(node, dict):
-        if message.startswith("table file ") and "file" in node:
-            return [*parts, "file"], message
-        first = re.match(r"[a-z_]+", message)
-        if first and len(first[0]) > 1 and first[0] in node and message[first.end() : first.end() + 1] == " ":
-            return [*parts, first[0]], message
-    return parts, message
 
 
 def _short(value) -> str:
@@ -160,8 +99,12 @@ def error_lines(errors: list[dict], data) -> list[str]:
             other is not error and other["loc"][: len(loc)] == loc and len(other["loc"]) > len(loc) for other in errors
         ):
             continue
-        parts, node = _walk(loc, data)
-        parts, message = _refine(parts, node, _describe(error), data)
+        parts, _ = _walk(loc, data)
+        located = (error.get("ctx") or {}).get("error")
+        if isinstance(located, LocatedError):
+            parts, message = [*parts, *located.key], str(located)
+        else:
+            message = _describe(error)
         lines.append(f"{_format_path(parts)}: {message}")
     return list(dict.fromkeys(lines))
 

@@ -6,6 +6,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import Length, Speed, Strict, Time
 
 
@@ -26,14 +27,17 @@ class ObstacleProfile(Strict):
             raise ValueError("obstacle needs 0 < height < radius and 0 < length ≤ 2·radius")
         chord_height = self.radius - (self.radius**2 - (self.length / 2) ** 2) ** 0.5
         if abs(chord_height - self.height) > 1e-3:
-            raise ValueError(
+            raise LocatedError(
+                ("height",),
                 f"height {self.height * 1e3:.1f} mm does not fit a {self.length * 1e3:.0f} mm chord of radius "
-                f"{self.radius * 1e3:.0f} mm (that chord has height {chord_height * 1e3:.1f} mm)"
+                f"{self.radius * 1e3:.0f} mm (that chord has height {chord_height * 1e3:.1f} mm)",
             )
         return self
 
 
 class Obstacle(Strict):
+    """One obstacle of the track: where it is, on which wheel track, its profile."""
+
     position: Length = Field(description="road distance from the front axle's start position to the obstacle")
     side: Literal["left", "right", "both"]
     profile: ObstacleProfile = ObstacleProfile()
@@ -50,10 +54,10 @@ class ObstacleTrack(Strict):
     def _ordered(self):
         positions = [o.position for o in self.obstacles]
         if positions != sorted(positions) or positions[0] < 0:
-            raise ValueError("obstacles must be listed in driving order at positions ≥ 0")
+            raise LocatedError(("obstacles",), "obstacles must be listed in driving order at positions ≥ 0")
         for a, b in zip(self.obstacles, self.obstacles[1:], strict=False):
             if b.position < a.position + a.profile.length:
-                raise ValueError(f"obstacles at {a.position} m and {b.position} m overlap")
+                raise LocatedError(("obstacles",), f"obstacles at {a.position} m and {b.position} m overlap")
         return self
 
 
@@ -75,7 +79,7 @@ class InitialOffset(Strict):
     @model_validator(mode="after")
     def _positive(self):
         if self.duration <= 0:
-            raise ValueError("duration must be positive")
+            raise LocatedError(("duration",), "duration must be positive")
         return self
 
 
@@ -104,7 +108,10 @@ class RandomTrack(Strict):
             raise ValueError("need 0 < shortest_wavelength < longest_wavelength")
         classes = {"fra": [1, 2, 3, 4, 5, 6], "iso8608": list("ABCDEFGH")}[self.psd]
         if self.profile_class not in classes:
-            raise ValueError(f"profile_class {self.profile_class!r} is not a {self.psd} class; choose one of {classes}")
+            raise LocatedError(
+                ("profile_class",),
+                f"profile_class {self.profile_class!r} is not a {self.psd} class; choose one of {classes}",
+            )
         return self
 
 
@@ -135,7 +142,7 @@ class Solver(Strict):
     @model_validator(mode="after")
     def _steps(self):
         if self.max_step <= 0 or self.output_step <= 0:
-            raise ValueError("max_step and output_step must be positive")
+            raise LocatedError(("max_step",), "max_step and output_step must be positive")
         if self.integrator == "runge_kutta2" and not self.fixed_step:
             raise ValueError("runge_kutta2 has no error estimate: set fixed_step: true or choose runge_kutta3")
         return self
@@ -200,7 +207,9 @@ class StudyFields(Strict):
         names = [m.name for m in self.metrics]
         duplicated = sorted({n for n in names if names.count(n) > 1} | {n for n in names if n in ("min", "max")})
         if duplicated:
-            raise ValueError(f"metrics: names must be unique and not 'min' or 'max' (the extremes); got {duplicated}")
+            raise LocatedError(
+                ("metrics",), f"names must be unique and not 'min' or 'max' (the extremes); got {duplicated}"
+            )
         return self
 
     @property

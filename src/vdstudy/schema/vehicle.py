@@ -14,6 +14,7 @@ import numpy as np
 from pydantic import Discriminator, Field, model_validator
 
 from vdstudy.schema.characteristics import DamperLaw, SpringLaw, TorsionalDamperLaw, TorsionalSpringLaw
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import (
     Acceleration,
     Direction,
@@ -44,6 +45,8 @@ class RotationalInertia(Strict):
 
 
 class Body(Strict):
+    """A rigid body: mass, centre of mass (vehicle frame, design configuration) and inertia about it."""
+
     name: str
     mass: Mass
     center_of_mass: Position
@@ -55,7 +58,7 @@ class Body(Strict):
     @model_validator(mode="after")
     def _positive_mass(self):
         if self.mass <= 0:
-            raise ValueError(f"mass must be positive, got {self.mass} kg")
+            raise LocatedError(("mass",), f"mass must be positive, got {self.mass} kg")
         return self
 
 
@@ -68,11 +71,15 @@ class _Joint(Strict):
 
 
 class PrismaticJoint(_Joint):
+    """A translation of the child along `axis` (parent frame)."""
+
     kind: Literal["prismatic"]
     axis: Direction = (0.0, 0.0, 1.0)
 
 
 class RevoluteJoint(_Joint):
+    """A rotation of the child about `axis` (parent frame) through the joint's location."""
+
     kind: Literal["revolute"]
     axis: Direction
 
@@ -84,6 +91,8 @@ class SphericalJoint(_Joint):
 
 
 class WeldJoint(_Joint):
+    """The child fixed to the parent."""
+
     kind: Literal["weld"]
 
 
@@ -101,7 +110,7 @@ class VerticalMotionJoint(_Joint):
             or len(set(self.dofs)) != len(self.dofs)
             or list(self.dofs) != sorted(self.dofs, key=order.index)
         ):
-            raise ValueError("dofs must be a non-empty subset of [bounce, roll, pitch] in that order")
+            raise LocatedError(("dofs",), "dofs must be a non-empty subset of [bounce, roll, pitch] in that order")
         return self
 
 
@@ -121,6 +130,9 @@ Joint = Annotated[
 
 
 class Attachment(Strict):
+    """A point fixed on a body (or the world) where a force element attaches: position in the vehicle frame, design
+    configuration."""
+
     body: str = Field(description="body name or 'world'")
     point: Position
 
@@ -147,11 +159,15 @@ class TwoPointElement(Strict):
 
 
 class Spring(TwoPointElement):
+    """A spring between two points: force from the change of their distance."""
+
     kind: Literal["spring"]
     stiffness: SpringLaw
 
 
 class Damper(TwoPointElement):
+    """A damper between two points: force from the rate of change of their distance."""
+
     kind: Literal["damper"]
     damping: DamperLaw
 
@@ -284,6 +300,8 @@ Channel = Annotated[ElementChannel | RelativeDisplacementChannel | JointCoordina
 
 
 class ParameterMember(Strict):
+    """One force law of a parameter group: the element and which of its laws."""
+
     element: str
     law: Literal["stiffness", "damping", "bushing"]
 
@@ -319,6 +337,8 @@ class VehicleVariant(Strict):
 
 
 class Vehicle(Strict):
+    """A vehicle file: bodies, joints, force elements, monitored channels, parameter groups and variants."""
+
     name: str
     description: str | None = None
     source: str | None = None
@@ -334,90 +354,134 @@ class Vehicle(Strict):
     def _references(self):
         body_names = _unique([b.name for b in self.bodies], "bodies")
         if WORLD in body_names:
-            raise ValueError(f"'{WORLD}' is reserved and cannot name a body")
+            raise LocatedError(
+                ("bodies", body_names.index(WORLD), "name"), f"'{WORLD}' is reserved and cannot name a body"
+            )
         _unique([j.name for j in self.joints], "joints")
         _unique([e.name for e in self.force_elements], "force_elements")
         _unique([c.name for c in self.channels], "channels")
         _unique([g.name for g in self.parameter_groups], "parameter_groups")
+        self._check_tree(body_names)
+        self._check_elements(set(body_names))
+        self._check_channels(set(body_names))
+        self._check_groups_and_variants(set(body_names))
+        return self
+
+    def _check_tree(self, body_names: list[str]) -> None:
+        """Every joint connects bodies (or the world as parent); every body is the child of one joint; no loop."""
         known = set(body_names) | {WORLD}
         children: dict[str, str] = {}
-        for j in self.joints:
+        for i, j in enumerate(self.joints):
             for role in ("parent", "child"):
                 if getattr(j, role) not in known:
-                    raise ValueError(f"joint {j.name!r}: {role} {getattr(j, role)!r} is not a body")
+                    raise LocatedError(
+                        ("joints", i, role), f"joint {j.name!r}: {role} {getattr(j, role)!r} is not a body"
+                    )
             if j.child == WORLD:
-                raise ValueError(f"joint {j.name!r}: the world cannot be a child")
+                raise LocatedError(("joints", i, "child"), f"joint {j.name!r}: the world cannot be a child")
             if j.child in children:
-                raise ValueError(f"body {j.child!r} is the child of two joints ({children[j.child]!r}, {j.name!r})")
+                raise LocatedError(
+                    ("bodies", body_names.index(j.child)),
+                    f"body {j.child!r} is the child of two joints ({children[j.child]!r}, {j.name!r})",
+                )
             children[j.child] = j.name
-        for b in body_names:
+        for i, b in enumerate(body_names):
             if b not in children:
-                raise ValueError(f"body {b!r} has no joint: every body must be the child of one joint")
+                raise LocatedError(("bodies", i), f"body {b!r} has no joint: every body must be the child of one joint")
         parent_of = {j.child: j.parent for j in self.joints}
         for b in body_names:
             seen, node = set(), b
             while node != WORLD:
                 if node in seen:
-                    raise ValueError(f"joints form a loop through body {b!r}; the model must be a tree")
+                    raise LocatedError(("joints",), f"joints form a loop through body {b!r}; the model must be a tree")
                 seen.add(node)
                 node = parent_of[node]
+
+    def _check_elements(self, bodies: set[str]) -> None:
+        """Force elements attach to existing bodies and joint coordinates, with laws of the right kind."""
         joints = {j.name: j for j in self.joints}
-        elements = {e.name: e for e in self.force_elements}
-        for e in self.force_elements:
-            for attachment in [getattr(e, "a", None), getattr(e, "b", None)]:
-                if attachment is not None and attachment.body not in known:
-                    raise ValueError(f"force element {e.name!r}: body {attachment.body!r} does not exist")
-            if isinstance(e, TireContact | AppliedLoad) and e.body not in body_names:
-                raise ValueError(f"force element {e.name!r}: body {e.body!r} does not exist")
+        for i, e in enumerate(self.force_elements):
+            where = f"force element {e.name!r}"
+            for end in ("a", "b"):
+                attachment = getattr(e, end, None)
+                if attachment is not None and attachment.body not in bodies | {WORLD}:
+                    raise LocatedError(
+                        ("force_elements", i, end, "body"), f"{where}: body {attachment.body!r} does not exist"
+                    )
+            if isinstance(e, TireContact | AppliedLoad) and e.body not in bodies:
+                raise LocatedError(("force_elements", i, "body"), f"{where}: body {e.body!r} does not exist")
             if isinstance(e, JointSpring):
                 if e.joint not in joints:
-                    raise ValueError(f"force element {e.name!r}: joint {e.joint!r} does not exist")
-                _check_coordinate(f"force element {e.name!r}", e.coordinate, joints[e.joint])
-                _check_spring_law(e, joints[e.joint])
-        for c in self.channels:
+                    raise LocatedError(("force_elements", i, "joint"), f"{where}: joint {e.joint!r} does not exist")
+                _check_coordinate(("force_elements", i), where, e.coordinate, joints[e.joint])
+                _check_spring_law(("force_elements", i), e, joints[e.joint])
+
+    def _check_channels(self, bodies: set[str]) -> None:
+        """Channels name existing elements, joints and bodies, and a unit of their quantity."""
+        joints = {j.name: j for j in self.joints}
+        elements = {e.name: e for e in self.force_elements}
+        for i, c in enumerate(self.channels):
+            where = f"channel {c.name!r}"
             if isinstance(c, ElementChannel) and c.element not in elements:
-                raise ValueError(f"channel {c.name!r}: force element {c.element!r} does not exist")
+                raise LocatedError(("channels", i, "element"), f"{where}: force element {c.element!r} does not exist")
             if isinstance(c, ElementChannel) and isinstance(elements[c.element], AppliedLoad):
-                raise ValueError(
-                    f"channel {c.name!r}: force element {c.element!r} is an applied_load: it has no deflection, "
-                    "velocity or force to monitor"
+                raise LocatedError(
+                    ("channels", i, "element"),
+                    f"{where}: force element {c.element!r} is an applied_load: it has no deflection, velocity or force "
+                    "to monitor",
                 )
             if isinstance(c, JointCoordinateChannel):
                 if c.joint not in joints:
-                    raise ValueError(f"channel {c.name!r}: joint {c.joint!r} does not exist")
-                _check_coordinate(f"channel {c.name!r}", c.coordinate, joints[c.joint])
+                    raise LocatedError(("channels", i, "joint"), f"{where}: joint {c.joint!r} does not exist")
+                _check_coordinate(("channels", i), where, c.coordinate, joints[c.joint])
             try:
                 unit_scale(c.unit, channel_dimension(c, self))
             except UnitError as exc:
-                raise ValueError(f"channel {c.name!r}: unit {c.unit!r}: {exc}") from None
-            for attachment in [getattr(c, "a", None), getattr(c, "b", None)]:
-                if attachment is not None and attachment.body not in known:
-                    raise ValueError(f"channel {c.name!r}: body {attachment.body!r} does not exist")
-        for g in self.parameter_groups:
-            for m in g.members:
+                raise LocatedError(("channels", i, "unit"), f"{where}: unit {c.unit!r}: {exc}") from None
+            for end in ("a", "b"):
+                attachment = getattr(c, end, None)
+                if attachment is not None and attachment.body not in bodies | {WORLD}:
+                    raise LocatedError(
+                        ("channels", i, end, "body"), f"{where}: body {attachment.body!r} does not exist"
+                    )
+
+    def _check_groups_and_variants(self, bodies: set[str]) -> None:
+        """Parameter groups scale existing laws; groups and variants have case-name-safe names; variants
+        override or remove existing elements and bodies."""
+        elements = {e.name: e for e in self.force_elements}
+        for i, g in enumerate(self.parameter_groups):
+            for k, m in enumerate(g.members):
+                key = ("parameter_groups", i, "members", k, "element")
                 if m.element not in elements:
-                    raise ValueError(f"parameter group {g.name!r}: force element {m.element!r} does not exist")
+                    raise LocatedError(key, f"parameter group {g.name!r}: force element {m.element!r} does not exist")
                 if getattr(elements[m.element], m.law, None) is None:
-                    raise ValueError(f"parameter group {g.name!r}: element {m.element!r} has no {m.law} law")
+                    raise LocatedError(key, f"parameter group {g.name!r}: element {m.element!r} has no {m.law} law")
         _unique([v.name for v in self.variants], "variants")
-        for what, names in (
-            ("parameter group", [g.name for g in self.parameter_groups]),
-            ("variant", [v.name for v in self.variants]),
+        for section, what, names in (
+            ("parameter_groups", "parameter group", [g.name for g in self.parameter_groups]),
+            ("variants", "variant", [v.name for v in self.variants]),
         ):
-            for name in names:  # they become case names, hence file names and Snakemake wildcards
+            for i, name in enumerate(names):  # they become case names, hence file names and Snakemake wildcards
                 if not CASE_NAME.fullmatch(name) or name == "base":
-                    raise ValueError(f"{what} name {name!r} must be made of letters, digits and _ . + - (not 'base')")
-        for v in self.variants:
-            for name in [*v.elements, *v.remove]:
-                if name not in elements:
-                    raise ValueError(f"variant {v.name!r}: force element {name!r} does not exist")
-            for name in v.remove:
+                    raise LocatedError(
+                        (section, i, "name"),
+                        f"{what} name {name!r} must be made of letters, digits and _ . + - (not 'base')",
+                    )
+        for i, v in enumerate(self.variants):
+            where = f"variant {v.name!r}"
+            for section, names in (("elements", list(v.elements)), ("remove", list(v.remove))):
+                for k, name in enumerate(names):
+                    if name not in elements:
+                        key = ("variants", i, section, name if section == "elements" else k)
+                        raise LocatedError(key, f"{where}: force element {name!r} does not exist")
+            for k, name in enumerate(v.remove):
                 if name in v.elements:
-                    raise ValueError(f"variant {v.name!r}: force element {name!r} is both removed and overridden")
+                    raise LocatedError(
+                        ("variants", i, "remove", k), f"{where}: force element {name!r} is both removed and overridden"
+                    )
             for name in v.bodies:
-                if name not in body_names:
-                    raise ValueError(f"variant {v.name!r}: body {name!r} does not exist")
-        return self
+                if name not in bodies:
+                    raise LocatedError(("variants", i, "bodies", name), f"{where}: body {name!r} does not exist")
 
     def body(self, name: str) -> Body:
         return next(b for b in self.bodies if b.name == name)
@@ -445,11 +509,12 @@ def channel_dimension(channel, vehicle: Vehicle) -> str:
     }[channel.kind]
 
 
-def _unique(names: list[str], what: str) -> list[str]:
+def _unique(names: list[str], section: str) -> list[str]:
+    """`names`, unless one is used twice in `section` (a key of the vehicle file)."""
     seen = set()
-    for n in names:
+    for i, n in enumerate(names):
         if n in seen:
-            raise ValueError(f"{what}: the name {n!r} is used twice")
+            raise LocatedError((section, i, "name"), f"the name {n!r} is used twice")
         seen.add(n)
     return names
 
@@ -471,20 +536,24 @@ def is_rotation(joint, coordinate: str) -> bool:
     return coordinate in ("roll", "pitch", "yaw") or joint.kind == "revolute"
 
 
-def _check_coordinate(who: str, coordinate: str, joint) -> None:
+def _check_coordinate(key: tuple, who: str, coordinate: str, joint) -> None:
+    """The joint has the coordinate (`key`: the item naming it, e.g. ('channels', 2))."""
     allowed = joint_coordinates(joint)
     if coordinate not in allowed:
-        raise ValueError(
+        raise LocatedError(
+            (*key, "coordinate"),
             f"{who}: joint {joint.name!r} ({joint.kind}) has no coordinate {coordinate!r}; choose one of "
-            f"{sorted(allowed)}"
+            f"{sorted(allowed)}",
         )
 
 
-def _check_spring_law(spring: JointSpring, joint) -> None:
+def _check_spring_law(key: tuple, spring: JointSpring, joint) -> None:
+    """A joint spring's law is torsional on a rotation and translational on a translation."""
     rotational = is_rotation(joint, spring.coordinate)
     law_role = type(spring.stiffness).__name__
     if rotational != law_role.startswith("Torsional"):
-        raise ValueError(
+        raise LocatedError(
+            (*key, "stiffness"),
             f"force element {spring.name!r}: coordinate {spring.coordinate!r} of joint {joint.name!r} needs a "
-            f"{'torsional (N m/rad)' if rotational else 'translational (N/m)'} stiffness"
+            f"{'torsional (N m/rad)' if rotational else 'translational (N/m)'} stiffness",
         )

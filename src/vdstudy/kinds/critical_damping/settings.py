@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pydantic import Field, model_validator
 
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import Strict, Time
 from vdstudy.schema.study import CoordinateOffset
 
@@ -34,7 +35,7 @@ class CriticalDamping(Strict):
     @model_validator(mode="after")
     def _scales(self):
         if any(s <= 0 for s in self.scales) or list(self.scales) != sorted(set(self.scales)):
-            raise ValueError("scales must be positive, distinct and increasing")
+            raise LocatedError(("scales",), "scales must be positive, distinct and increasing")
         if self.duration <= 0:
-            raise ValueError("duration must be positive")
+            raise LocatedError(("duration",), "duration must be positive")
         return self

@@ -69,13 +69,14 @@ class StageEvaluator:
         study = self.plan.loaded.study
         scales = {**self.fixed_scales}
         scales.update({scale_key(p): float(f) for p, f in zip(self.stage.parameters, factors, strict=True)})
-        return Case(
+        case = Case(
             name=self.stage.name,
             accuracy=accuracy or study.solver.accuracy,
             kinematics=study.kinematics,
             variant=self.stage.variant,
             scales=scales,
         )
+        return self.plan.resolved(case)
 
     def values(self, factor_sets: list[np.ndarray], purpose: str, accuracy: float | None = None) -> list[np.ndarray]:
         """Model values (target units) at each factor set; the uncached ones are simulated in parallel."""

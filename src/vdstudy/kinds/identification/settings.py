@@ -6,6 +6,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import Strict
 
 
@@ -88,9 +89,9 @@ class Targets(Strict):
     @model_validator(mode="after")
     def _layout(self):
         if self.layout == "extremes_table" and (self.columns or self.rows or self.unit is None):
-            raise ValueError("layout extremes_table needs unit and takes no columns or rows")
+            raise LocatedError(("layout",), "layout extremes_table needs unit and takes no columns or rows")
         if self.layout == "columns" and (not self.columns or self.unit is not None):
-            raise ValueError("layout columns needs columns (each with its unit) and takes no unit")
+            raise LocatedError(("layout",), "layout columns needs columns (each with its unit) and takes no unit")
         return self
 
 
