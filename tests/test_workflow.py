@@ -7,7 +7,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+import pytest
 
 from tests.conftest import ROOT
 
@@ -59,6 +61,19 @@ def test_a_tiny_study_runs_end_to_end_in_parallel(tmp_path):
     assert record["status"] == "complete" and record["static_equilibrium"]["residual"] < 1e-6
     assert (out / "report.html").stat().st_size > 10_000
     assert (out / "report.pdf").read_bytes().startswith(b"%PDF-")
+    # the study's metric, per window, in metrics.csv beside the extremes, and in the report
+    metrics = pd.read_csv(out / "metrics.csv")
+    kdv = metrics[(metrics.case == "baseline") & (metrics.metric == "kdv")].set_index("window")
+    histories = pd.read_parquet(out / "cases/baseline.parquet")
+    force, time = histories["tire_force"].to_numpy(), histories["time_s"].to_numpy()
+    for window in record["windows"]:
+        inside = time >= window["start"]  # from the window's start to the end of the run
+        by_hand = np.max(np.abs(force[inside] - force[0])) / force[0]
+        assert kdv.loc[window["name"], "value"] == pytest.approx(by_hand, rel=1e-12)
+    minima = metrics[(metrics.case == "baseline") & (metrics.metric == "min")]
+    assert minima["value"].round(4).tolist() == extremes[extremes.case == "baseline"]["min"].round(4).tolist()
+    html = (out / "report.html").read_text()
+    assert '<section id="metrics">' in html and f"{kdv['value'].iloc[0]:.4g}" in html
     index = (tmp_path / "results/index.html").read_text()
     for link in ("quarter_car_two_obstacles/report.html", "quarter_car_two_obstacles/report.pdf"):
         assert f'href="{link}"' in index

@@ -15,6 +15,7 @@ from markupsafe import Markup
 
 from vdstudy.analysis.extremes import COLUMNS
 from vdstudy.excitations import excitation_module
+from vdstudy.metrics.table import COLUMNS as METRIC_COLUMNS
 from vdstudy.plan import StudyPlan
 from vdstudy.report.figures import svg_text, time_histories
 from vdstudy.report.tables import accuracy_checks, agreement, extremes_table_html, paper_layout, read_reference
@@ -27,6 +28,7 @@ class Results:
     directory: Path
     extremes: pd.DataFrame
     records: dict[str, dict | None]
+    metrics: pd.DataFrame  # metrics.csv (empty if absent)
 
     def completed(self, case: str) -> bool:
         record = self.records[case]
@@ -37,14 +39,30 @@ class Results:
 
 
 def read_results(plan: StudyPlan, directory: Path) -> Results:
-    """Read extremes.csv (empty if absent: every case failed) and the record of every planned case."""
-    extremes_file = directory / "extremes.csv"
+    """Read extremes.csv and metrics.csv (empty if absent: every case failed) and every planned case's record."""
+    extremes_file, metrics_file = directory / "extremes.csv", directory / "metrics.csv"
     extremes = pd.read_csv(extremes_file) if extremes_file.is_file() else pd.DataFrame(columns=COLUMNS)
+    metrics = pd.read_csv(metrics_file) if metrics_file.is_file() else pd.DataFrame(columns=METRIC_COLUMNS)
     records = {}
     for case in plan.cases:
         record_file = directory / "cases" / f"{case.name}.json"
         records[case.name] = json.loads(record_file.read_text()) if record_file.is_file() else None
-    return Results(directory, extremes, records)
+    return Results(directory, extremes, records, metrics)
+
+
+def metric_rows(plan: StudyPlan, results: Results, cases: list[str]) -> list[dict]:
+    """Per metric of the study and window: per case of `cases` its value, unit and channel (None where the case
+    did not complete)."""
+    found = {(r.case, r.metric, r.window): r for r in results.metrics.itertuples(index=False)}
+    return [
+        {
+            "metric": spec.name,
+            "window": window.name,
+            "cells": [found.get((case, spec.name, window.name)) for case in cases],
+        }
+        for spec in plan.loaded.study.metrics
+        for window in plan.windows
+    ]
 
 
 def what_was_run(plan: StudyPlan, results: Results) -> dict:
@@ -95,6 +113,7 @@ def baseline_sections(plan: StudyPlan, results: Results) -> dict:
     sections = {
         "main_case": plan.main_case,
         "reference": reference,
+        "metrics": metric_rows(plan, results, [plan.main_case]),
         "table": None,
         "agreement": None,
         "figure": None,

@@ -12,7 +12,7 @@ from vdstudy.cases import Window
 from vdstudy.kinds.variants.analysis import check_variant_findings, mean_absolute_differences
 from vdstudy.plan import StudyPlan
 from vdstudy.report.figures import QUANTITY
-from vdstudy.report.sections import Results, common_sections, inline_svg
+from vdstudy.report.sections import Results, common_sections, inline_svg, metric_rows
 from vdstudy.report.tables import obstacle_label, window_label
 
 LINE_STYLES = ["-", "--", "-.", ":"]
@@ -124,4 +124,5 @@ def report_sections(plan: StudyPlan, results: Results) -> dict:
     return {
         **common_sections(plan, results),
         "variants": variants_sections(plan, table, results.records, results.histories, inline_svg),
+        "metrics": metric_rows(plan, results, list(plan.loaded.study.variants.cases)),
     }
