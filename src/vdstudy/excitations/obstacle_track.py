@@ -11,8 +11,9 @@ import numpy as np
 
 from vdstudy.cases import Window
 from vdstudy.excitations.tracks import LEFT, RIGHT, shifted
+from vdstudy.schema.elements import TireContact
 from vdstudy.schema.study import ObstacleTrack
-from vdstudy.schema.vehicle import TireContact, Vehicle
+from vdstudy.schema.vehicle import Vehicle
 
 
 def obstacle_height(xi: np.ndarray, height: float, radius: float, length: float) -> tuple[np.ndarray, np.ndarray]:

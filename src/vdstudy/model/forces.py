@@ -23,7 +23,8 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from vdstudy.characteristics import LawBank
 from vdstudy.excitations.obstacle_track import TrackRoad
 from vdstudy.excitations.tracks import LEFT, RIGHT, TRACK_SHIFT, shifted
-from vdstudy.schema.vehicle import AppliedLoad, BushingInSeriesWithDamper, TireContact, Vehicle
+from vdstudy.schema.elements import AppliedLoad, BushingInSeriesWithDamper, TireContact
+from vdstudy.schema.vehicle import Vehicle
 
 
 class ElementForces:

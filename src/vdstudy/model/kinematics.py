@@ -21,7 +21,8 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from vdstudy.model.plant import PlantModel
-from vdstudy.schema.vehicle import WORLD, AppliedLoad, Attachment, JointSpring, TireContact, Vehicle
+from vdstudy.schema.elements import AppliedLoad, Attachment, JointSpring, TireContact
+from vdstudy.schema.vehicle import WORLD, Vehicle
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ from scipy.optimize import root
 
 from vdstudy.model.kinematics import KINEMATICS, element_measures
 from vdstudy.model.system import VehicleSystem
-from vdstudy.schema.vehicle import AppliedLoad, TwoPointElement
+from vdstudy.schema.elements import AppliedLoad, TwoPointElement
 
 # hybr first; Levenberg-Marquardt where hybr stalls at a just-touching tire (a kink of its law); options per nq
 ROOT_FINDERS = {

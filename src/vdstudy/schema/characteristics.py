@@ -77,12 +77,8 @@ def check_table(argument: np.ndarray, value: np.ndarray, where: str) -> None:
         )
 
 
-def _make_role_models(role: str):
-    """The force-law models of one role (spring, damper, torsional ones), their units from ROLES, as one
-    discriminated union on `kind`: linear, bilinear, table, and for dampers coulomb."""
-    argument_dim, value_dim, rate_dim = ROLES[role]
-    Argument, Value, Rate = _scalar(argument_dim), _scalar(value_dim), _scalar(rate_dim)
-    title = "".join(part.capitalize() for part in role.split("_"))
+def _linear(title: str, Value, Rate, rate_dim: str):
+    """The linear law of a role: value = preload + rate · argument."""
 
     class Linear(Strict):
         """value = preload + rate · argument."""
@@ -106,6 +102,12 @@ def _make_role_models(role: str):
 
         def scaled(self, factor: float):
             return self.model_copy(update={"rate": self.rate * factor, "preload": self.preload * factor})
+
+    return Linear
+
+
+def _bilinear(title: str, Argument, Value):
+    """The bilinear law of a role, with its point and side models."""
 
     class Point(Strict):
         """One point of a characteristic: the value `force` at the argument `x`."""
@@ -160,6 +162,12 @@ def _make_role_models(role: str):
             )
             return self.model_copy(update={part: side})
 
+    return Bilinear, Point, Side
+
+
+def _table(title: str, argument_dim: str, value_dim: str):
+    """The tabulated law of a role, read from its CSV file."""
+
     class Table(Strict):
         """A CSV file 'argument [unit],value [unit]', path relative to the vehicle file; linear extrapolation."""
 
@@ -206,6 +214,12 @@ def _make_role_models(role: str):
             value = np.where(on_side, np.array(self.value) * factor, self.value)
             return self.model_copy(update={"value": tuple(value.tolist())})
 
+    return Table
+
+
+def _coulomb(title: str, Argument, Value):
+    """The regularized Coulomb friction law of a damping role."""
+
     class Coulomb(Strict):
         """Dry friction: ±`friction` for |argument| ≥ `regularization`, linear in between (regularized Coulomb)."""
 
@@ -228,6 +242,19 @@ def _make_role_models(role: str):
         def scaled(self, factor: float):
             return self.model_copy(update={"friction": self.friction * factor})
 
+    return Coulomb
+
+
+def _make_role_models(role: str):
+    """The force-law models of one role (spring, damper, torsional ones), their units from ROLES, as one
+    discriminated union on `kind`: linear, bilinear, table, and for dampers coulomb."""
+    argument_dim, value_dim, rate_dim = ROLES[role]
+    Argument, Value, Rate = _scalar(argument_dim), _scalar(value_dim), _scalar(rate_dim)
+    title = "".join(part.capitalize() for part in role.split("_"))
+    Linear = _linear(title, Value, Rate, rate_dim)
+    Bilinear, Point, Side = _bilinear(title, Argument, Value)
+    Table = _table(title, argument_dim, value_dim)
+    Coulomb = _coulomb(title, Argument, Value)
     for cls in (Linear, Point, Side, Bilinear, Table, Coulomb):
         cls.__name__ = cls.__qualname__
     if role in ("damper", "torsional_damper"):

@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from vdstudy.schema.errors import InputError
-from vdstudy.schema.vehicle import is_rotation, joint_coordinates
+from vdstudy.schema.joints import is_rotation, joint_coordinates
 from vdstudy.schema.vehicle_file import BASE_VARIANT, load_vehicle
 from vdstudy.units import UnitError, to_si
 

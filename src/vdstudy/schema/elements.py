@@ -1,0 +1,147 @@
+"""Force elements of a vehicle file: springs, dampers, tires, joint springs, dampers in series with bushings,
+applied loads; each with its attachment and its force laws (vdstudy.schema.characteristics)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import Discriminator, Field, model_validator
+
+from vdstudy.schema.characteristics import DamperLaw, SpringLaw, TorsionalDamperLaw, TorsionalSpringLaw
+from vdstudy.schema.joints import Coordinate
+from vdstudy.schema.quantities import Direction, ForceVector, Length, Position, Strict, TorqueVector
+
+
+class Attachment(Strict):
+    """A point fixed on a body (or the world) where a force element attaches: position in the vehicle frame, design
+    configuration."""
+
+    body: str = Field(description="body name or 'world'")
+    point: Position
+
+
+class TwoPointElement(Strict):
+    """Acts between point `a` and point `b` along `direction` (default: the line a → b in the design).
+
+    Deflection = change of the distance along the direction, positive in extension (rebound).
+    """
+
+    name: str
+    a: Attachment
+    b: Attachment
+    direction: Direction | None = None
+    source: str | None = None
+
+    @model_validator(mode="after")
+    def _direction_defined(self):
+        if self.direction is None and all(
+            abs(pa - pb) < 1e-9 for pa, pb in zip(self.a.point, self.b.point, strict=True)
+        ):
+            raise ValueError("points a and b coincide: give a direction")
+        return self
+
+
+class Spring(TwoPointElement):
+    """A spring between two points: force from the change of their distance."""
+
+    kind: Literal["spring"]
+    stiffness: SpringLaw
+
+
+class Damper(TwoPointElement):
+    """A damper between two points: force from the rate of change of their distance."""
+
+    kind: Literal["damper"]
+    damping: DamperLaw
+
+
+class SpringDamper(TwoPointElement):
+    """Spring and damper in parallel."""
+
+    kind: Literal["spring_damper"]
+    stiffness: SpringLaw
+    damping: DamperLaw
+
+
+class TireContact(Strict):
+    """Point-contact tire under a wheel centre: radial spring + damper in parallel, vertical, can lift off.
+
+    Compression = free_radius − (height of the wheel centre above the road); the contact force is
+    max(0, stiffness(compression) + damping(compression rate)) while compressed, else zero: never tensile.
+    """
+
+    kind: Literal["tire_contact"]
+    name: str
+    body: str
+    wheel_center: Position
+    free_radius: Length
+    stiffness: SpringLaw = Field(description="radial force vs compression (both positive)")
+    damping: DamperLaw = Field(description="radial force vs compression rate")
+    source: str | None = None
+
+
+class JointSpring(Strict):
+    """Spring (and optional damper) on one coordinate of a joint; torsional for revolute/spherical ones."""
+
+    kind: Literal["joint_spring"]
+    name: str
+    joint: str
+    coordinate: Coordinate = "axis"
+    stiffness: TorsionalSpringLaw | SpringLaw
+    damping: TorsionalDamperLaw | DamperLaw | None = None
+    source: str | None = None
+
+
+class BushingInSeriesWithDamper(TwoPointElement):
+    """A damper whose mounts are rubber bushings: bushing and damper in series, without an auxiliary mass.
+
+    The damper's own deflection is a first-order state z of the force system: the bushing deforms by s − z,
+    carries F = bushing(s − z), and the damper moves at ż = damping⁻¹(F) (force equilibrium through the
+    inverse damper law, which must therefore be strictly increasing). `bushing` is the combined
+    force-deformation law of both mounts.
+    """
+
+    kind: Literal["bushing_in_series_with_damper"]
+    damping: DamperLaw
+    bushing: SpringLaw
+
+    @model_validator(mode="after")
+    def _invertible(self):
+        velocity, force = self.damping.as_table()
+        if abs(np.interp(0.0, velocity, force)) > 1e-9 * np.max(np.abs(force)):
+            raise ValueError("damping: a damper in series with a bushing must carry no force at zero velocity")
+        if np.any(np.diff(force) <= 0):
+            raise ValueError("damping: a damper in series with a bushing needs a strictly increasing law (invertible)")
+        deformation, bushing_force = self.bushing.as_table()
+        if not bushing_force[0] < 0 < bushing_force[-1] or np.any(np.diff(bushing_force) <= 0):
+            raise ValueError("bushing: the law must be strictly increasing and pass through zero force")
+        return self
+
+
+class AppliedLoad(Strict):
+    """A constant force [N] at `point` and moment [N m] on `body`, vehicle frame (e.g. the load of a bench test).
+
+    Its generalized force is J_vᵀ force + J_ωᵀ moment (the point's and the body's velocity Jacobians); a
+    `static_load` study applies it in steps, every other study from the start.
+    """
+
+    kind: Literal["applied_load"]
+    name: str
+    body: str
+    point: Position
+    force: ForceVector = (0.0, 0.0, 0.0)
+    moment: TorqueVector = (0.0, 0.0, 0.0)
+    source: str | None = None
+
+    @model_validator(mode="after")
+    def _not_zero(self):
+        if not any(self.force) and not any(self.moment):
+            raise ValueError("an applied load needs a force or a moment (both are zero)")
+        return self
+
+
+ForceElement = Annotated[
+    Spring | Damper | SpringDamper | BushingInSeriesWithDamper | TireContact | JointSpring | AppliedLoad,
+    Discriminator("kind"),
+]
