@@ -33,7 +33,12 @@ def test_import_contracts_hold():
 
 def heavy_modules(code: str) -> list[str]:
     """The heavy modules a fresh interpreter has loaded after running `code`."""
-    probe = f"{code}\nimport sys\nprint(sorted({{m for m in sys.modules if m.startswith({HEAVY!r})}}))"
+    return heavy_modules_among(code, HEAVY)
+
+
+def heavy_modules_among(code: str, heavy: tuple[str, ...]) -> list[str]:
+    """The modules starting with one of `heavy` that a fresh interpreter has loaded after running `code`."""
+    probe = f"{code}\nimport sys\nprint(sorted({{m for m in sys.modules if m.startswith({heavy!r})}}))"
     result = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     return eval(result.stdout.strip().splitlines()[-1])
@@ -53,3 +58,11 @@ def heavy_modules(code: str) -> list[str]:
 def test_light_jobs_load_no_drake_and_no_solvers(code):
     heavy = heavy_modules(code)
     assert heavy == [], heavy[:10]
+
+
+def test_the_index_job_loads_neither_units_nor_arrays_nor_the_kinds():
+    # it reads summary.json and the case records only
+    loaded = heavy_modules_among(
+        "import vdstudy.cli, vdstudy.report.index", ("pint", "numpy", "pandas", "vdstudy.registry")
+    )
+    assert loaded == [], loaded

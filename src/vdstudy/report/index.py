@@ -15,10 +15,10 @@ from pathlib import Path
 
 from vdstudy.files import atomic_write
 from vdstudy.report.provenance import version
-from vdstudy.report.summary import SUMMARY, read_summary
 from vdstudy.report.templates import environment, stylesheet
 
 FORMATS = {"HTML": "report.html", "PDF": "report.pdf"}
+SUMMARY = "summary.json"  # written by vdstudy.report.summary with the study's report
 
 
 @dataclass(frozen=True)
@@ -40,6 +40,11 @@ class StudyEntry:
             f"{len(names)} {word}" for names, word in ((self.failed, "failed"), (self.missing, "missing")) if names
         ]
         return ", ".join(parts) or "complete"
+
+
+def read_summary(directory: Path) -> dict:
+    """The summary of the study whose results are in `directory`."""
+    return json.loads((directory / SUMMARY).read_text(encoding="utf-8"))
 
 
 def study_entry(directory: Path, index_folder: Path) -> StudyEntry:

@@ -11,8 +11,11 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from vdstudy.plan import StudyPlan
+if TYPE_CHECKING:
+    from vdstudy.plan import StudyPlan
+
 
 PACKAGES = ("vdstudy", "drake", "snakemake", "numpy", "pandas", "scipy", "matplotlib", "jinja2", "weasyprint")
 

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from vdstudy.files import atomic_write
-from vdstudy.plan import StudyPlan
 from vdstudy.registry import resolve, study_kind
 
-SUMMARY = "summary.json"
+if TYPE_CHECKING:
+    from vdstudy.plan import StudyPlan
 
 
 def write_summary(plan: StudyPlan, path: Path) -> None:
@@ -25,8 +26,3 @@ def write_summary(plan: StudyPlan, path: Path) -> None:
     if kind.statuses is not None:  # parts of the study besides its cases, e.g. an identification's stages
         summary["parts"] = resolve(kind.statuses)(path.parent)
     atomic_write(path, lambda p: p.write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n"))
-
-
-def read_summary(directory: Path) -> dict:
-    """The summary of the study whose results are in `directory`."""
-    return json.loads((directory / SUMMARY).read_text(encoding="utf-8"))
