@@ -41,11 +41,12 @@ def test_the_dynamic_coefficient_per_window_by_hand():
     spec = MetricSpec(name="kdv", kind="dynamic_coefficient", channels=("left", "right"))
     metrics = case_metrics(histories(), RECORD, [spec])
     kdv = metrics[metrics["metric"] == "kdv"].set_index("window")
-    # window 1 runs to the end of the run: the right wheel's 6 kN drop from 10 kN is the largest, 0.6
-    assert kdv.loc["obstacle_1", "value"] == pytest.approx(0.6, rel=1e-9)
-    assert kdv.loc["obstacle_1", "channel"] == "right"
-    # window 2 (t ≥ 1 s) no longer sees the left wheel's peak: again the right wheel
+    # window 1 [0, 1) s: the left wheel's 3 kN peak over the static 10 kN; the right wheel's drop comes later
+    assert kdv.loc["obstacle_1", "value"] == pytest.approx(0.3, rel=1e-9)
+    assert kdv.loc["obstacle_1", "channel"] == "left"
+    # window 2, the last, [1, 2] s: the right wheel's 6 kN drop
     assert kdv.loc["obstacle_2", "value"] == pytest.approx(0.6, rel=1e-9)
+    assert kdv.loc["obstacle_2", "channel"] == "right"
     only_left = case_metrics(histories(), RECORD, [spec.model_copy(update={"channels": ("left",)})])
     left = only_left[only_left["metric"] == "kdv"].set_index("window")["value"]
     assert left["obstacle_1"] == pytest.approx(0.3, rel=1e-9)  # 3 kN over the static 10 kN

@@ -66,8 +66,9 @@ def test_a_tiny_study_runs_end_to_end_in_parallel(tmp_path):
     kdv = metrics[(metrics.case == "baseline") & (metrics.metric == "kdv")].set_index("window")
     histories = pd.read_parquet(out / "cases/baseline.parquet")
     force, time = histories["tire_force"].to_numpy(), histories["time_s"].to_numpy()
-    for window in record["windows"]:
-        inside = time >= window["start"]  # from the window's start to the end of the run
+    for k, window in enumerate(record["windows"]):
+        last = k == len(record["windows"]) - 1  # [start, end), the last window to the end of the run
+        inside = (time >= window["start"]) & ((time < window["end"]) | last)
         by_hand = np.max(np.abs(force[inside] - force[0])) / force[0]
         assert kdv.loc[window["name"], "value"] == pytest.approx(by_hand, rel=1e-12)
     minima = metrics[(metrics.case == "baseline") & (metrics.metric == "min")]

@@ -1,10 +1,10 @@
 """Metric kind `dynamic_coefficient`: the coefficient of vertical dynamics K_dv of force channels, per window.
 
 K_dv = max over the metric's channels and the window of |F(t) − F_static| / |F_static|, with F_static the value at
-t = 0 (every run starts from the static equilibrium on a level track); the window runs from its start to the end
-of the run. With wheel-rail forces this is the coefficient of vertical dynamics of the CIS wagon norms (dynamic
-increment of the vertical wheel force over the static one; "Нормы для расчета и проектирования вагонов
-железных дорог МПС колеи 1520 мм", 1996). The row's channel is the one where the maximum occurs.
+t = 0 (every run starts from the static equilibrium on a level track); a window is [start, end), the last one
+to the end of the run. With wheel-rail forces this is the coefficient of vertical dynamics of the CIS wagon
+norms (dynamic increment of the vertical wheel force over the static one; "Нормы для расчета и проектирования
+вагонов железных дорог МПС колеи 1520 мм", 1996). The row's channel is the one where the maximum occurs.
 """
 
 from __future__ import annotations
@@ -27,9 +27,10 @@ def check(path: Path, loaded, spec, key: str) -> None:
             )
 
 
-def coefficient(histories: pd.DataFrame, channel: str, start: float) -> float:
-    """max over t ≥ start [s] of |F(t) − F(0)| / |F(0)| of one channel."""
-    inside = histories["time_s"].to_numpy() >= start
+def coefficient(histories: pd.DataFrame, channel: str, window: dict, last: bool) -> float:
+    """max over the window's samples of |F(t) − F(0)| / |F(0)| of one channel."""
+    time = histories["time_s"].to_numpy()
+    inside = (time >= window["start"]) & ((time < window["end"]) | last)
     series = histories[channel].to_numpy()
     return float(np.max(np.abs(series[inside] - series[0])) / abs(series[0]))
 
@@ -37,8 +38,9 @@ def coefficient(histories: pd.DataFrame, channel: str, start: float) -> float:
 def compute(histories: pd.DataFrame, record: dict, spec) -> list[tuple]:
     """(channel of the maximum, window, K_dv, '-') for every window of the case."""
     rows = []
-    for window in record["windows"]:
-        values = [coefficient(histories, channel, window["start"]) for channel in spec.channels]
+    for k, window in enumerate(record["windows"]):
+        last = k == len(record["windows"]) - 1
+        values = [coefficient(histories, channel, window, last) for channel in spec.channels]
         largest = int(np.argmax(values))
         rows.append((spec.channels[largest], window["name"], values[largest], "-"))
     return rows
