@@ -28,9 +28,9 @@ def histories() -> pd.DataFrame:
 
 
 def test_the_extremes_are_those_of_the_extremes_table():
-    metrics = case_metrics(histories(), RECORD, [])
-    assert list(metrics.columns) == COLUMNS
     table = case_extremes(histories(), RECORD)
+    metrics = case_metrics(histories(), RECORD, [], table)
+    assert list(metrics.columns) == COLUMNS
     for extreme in ("min", "max"):
         ours = metrics[metrics["metric"] == extreme].reset_index(drop=True)
         assert list(ours["channel"]) == list(table["channel"]) and list(ours["window"]) == list(table["window"])
@@ -39,7 +39,7 @@ def test_the_extremes_are_those_of_the_extremes_table():
 
 def test_the_dynamic_coefficient_per_window_by_hand():
     spec = MetricSpec(name="kdv", kind="dynamic_coefficient", channels=("left", "right"))
-    metrics = case_metrics(histories(), RECORD, [spec])
+    metrics = case_metrics(histories(), RECORD, [spec], case_extremes(histories(), RECORD))
     kdv = metrics[metrics["metric"] == "kdv"].set_index("window")
     # window 1 [0, 1) s: the left wheel's 3 kN peak over the static 10 kN; the right wheel's drop comes later
     assert kdv.loc["obstacle_1", "value"] == pytest.approx(0.3, rel=1e-9)
@@ -47,7 +47,8 @@ def test_the_dynamic_coefficient_per_window_by_hand():
     # window 2, the last, [1, 2] s: the right wheel's 6 kN drop
     assert kdv.loc["obstacle_2", "value"] == pytest.approx(0.6, rel=1e-9)
     assert kdv.loc["obstacle_2", "channel"] == "right"
-    only_left = case_metrics(histories(), RECORD, [spec.model_copy(update={"channels": ("left",)})])
+    left_only = spec.model_copy(update={"channels": ("left",)})
+    only_left = case_metrics(histories(), RECORD, [left_only], case_extremes(histories(), RECORD))
     left = only_left[only_left["metric"] == "kdv"].set_index("window")["value"]
     assert left["obstacle_1"] == pytest.approx(0.3, rel=1e-9)  # 3 kN over the static 10 kN
     assert left["obstacle_2"] == pytest.approx(3.0 * np.exp(-((0.5 / 0.05) ** 2)) / 10.0, abs=1e-12)  # its tail

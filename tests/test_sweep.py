@@ -12,7 +12,7 @@ from tests.conftest import ROOT
 from vdstudy.excitations import road_of
 from vdstudy.excitations.irregularities import FadedProfile
 from vdstudy.kinds.sweep.analysis import rational_range, sweep_table
-from vdstudy.metrics.table import study_metrics
+from vdstudy.metrics.table import study_tables
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case, write_case
 
@@ -74,7 +74,7 @@ def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_
             histories, record, results / "cases" / f"{case.name}.parquet", results / "cases" / f"{case.name}.json"
         )
     files = [(results / "cases" / f"{c.name}.parquet", results / "cases" / f"{c.name}.json") for c in plan.cases]
-    metrics = study_metrics(files, plan.loaded.study.metrics)
+    _, metrics = study_tables(files, plan.loaded.study.metrics)
     metrics.to_csv(results / "metrics.csv", index=False)  # as the extremes job writes it
     table = sweep_table(plan, results).set_index("case")
     # the coefficient by hand from one case's tire force

@@ -33,19 +33,17 @@ def _simulate(args) -> int:
 
 
 def _extremes(args) -> int:
-    from vdstudy.analysis.extremes import study_extremes
     from vdstudy.files import atomic_write
-    from vdstudy.metrics.table import study_metrics
+    from vdstudy.metrics.table import study_tables
     from vdstudy.plan import make_plan
 
     plan = make_plan(args.study)
     cases = Path(args.results) / "cases"
     pairs = [(cases / f"{c.name}.parquet", cases / f"{c.name}.json") for c in plan.cases]
     complete = [(p, r) for p, r in pairs if json.loads(r.read_text())["status"] == "complete"]
-    table = study_extremes(complete)
+    table, metrics = study_tables(complete, plan.loaded.study.metrics)
     atomic_write(Path(args.out), lambda p: table.to_csv(p, index=False, float_format="%.4f"))
     if args.metrics:
-        metrics = study_metrics(complete, plan.loaded.study.metrics)
         atomic_write(Path(args.metrics), lambda p: metrics.to_csv(p, index=False))
     return 0
 

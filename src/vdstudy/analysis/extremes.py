@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pandas as pd
@@ -34,12 +33,6 @@ def case_extremes(histories: pd.DataFrame, record: dict) -> pd.DataFrame:
                 }
             )
     return pd.DataFrame(rows, columns=COLUMNS)
-
-
-def study_extremes(case_files: list[tuple[Path, Path]]) -> pd.DataFrame:
-    """extremes.csv of a study from its cases' (parquet, json) pairs, in the given case order."""
-    frames = [case_extremes(pd.read_parquet(parquet), json.loads(record.read_text())) for parquet, record in case_files]
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=COLUMNS)
 
 
 def read_extremes(results: Path) -> pd.DataFrame:

@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import pandas as pd
 
-from vdstudy.analysis.extremes import case_extremes
 
-
-def compute(histories: pd.DataFrame, record: dict, extreme: str) -> list[tuple]:
-    """(channel, window, value, unit) of `extreme` ('min' or 'max') for every channel and window."""
-    table = case_extremes(histories, record)
-    return list(zip(table["channel"], table["window"], table[extreme], table["unit"], strict=True))
+def rows(table: pd.DataFrame) -> list[tuple]:
+    """('min' or 'max', channel, window, value, unit) of every extreme of one case's extremes table
+    (vdstudy.analysis.extremes.case_extremes): all minima, then all maxima."""
+    return [
+        (extreme, *row)
+        for extreme in ("min", "max")
+        for row in zip(table["channel"], table["window"], table[extreme], table["unit"], strict=True)
+    ]

@@ -10,15 +10,17 @@ from pathlib import Path
 
 import pandas as pd
 
+from vdstudy.analysis.extremes import COLUMNS as EXTREME_COLUMNS
+from vdstudy.analysis.extremes import case_extremes
 from vdstudy.metrics import extremes, metric_module
 
 COLUMNS = ["case", "metric", "channel", "window", "value", "unit"]
 
 
-def case_metrics(histories: pd.DataFrame, record: dict, specs) -> pd.DataFrame:
-    """Every metric of one complete case: its extremes (metrics 'min' and 'max'), then the study's `specs`."""
-    rows = [("min", *row) for row in extremes.compute(histories, record, "min")]
-    rows += [("max", *row) for row in extremes.compute(histories, record, "max")]
+def case_metrics(histories: pd.DataFrame, record: dict, specs, extremes_table: pd.DataFrame) -> pd.DataFrame:
+    """Every metric of one complete case: its extremes (metrics 'min' and 'max', from its extremes table), then
+    the study's `specs`."""
+    rows = extremes.rows(extremes_table)
     for spec in specs:
         rows += [(spec.name, *row) for row in metric_module(spec.kind).compute(histories, record, spec)]
     frame = pd.DataFrame(rows, columns=COLUMNS[1:])
@@ -26,12 +28,17 @@ def case_metrics(histories: pd.DataFrame, record: dict, specs) -> pd.DataFrame:
     return frame
 
 
-def study_metrics(case_files: list[tuple[Path, Path]], specs) -> pd.DataFrame:
-    """metrics.csv of a study from its complete cases' (parquet, json) pairs, in the given case order."""
-    frames = [
-        case_metrics(pd.read_parquet(parquet), json.loads(record.read_text()), specs) for parquet, record in case_files
-    ]
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=COLUMNS)
+def study_tables(case_files: list[tuple[Path, Path]], specs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """extremes.csv and metrics.csv of a study from its complete cases' (parquet, json) pairs, in the given case
+    order; each case is read once."""
+    extremes_frames, metric_frames = [], []
+    for parquet, record_file in case_files:
+        histories, record = pd.read_parquet(parquet), json.loads(record_file.read_text())
+        extremes_frames.append(case_extremes(histories, record))
+        metric_frames.append(case_metrics(histories, record, specs, extremes_frames[-1]))
+    if not case_files:
+        return pd.DataFrame(columns=EXTREME_COLUMNS), pd.DataFrame(columns=COLUMNS)
+    return pd.concat(extremes_frames, ignore_index=True), pd.concat(metric_frames, ignore_index=True)
 
 
 def read_metrics(results: Path) -> pd.DataFrame:
