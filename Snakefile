@@ -14,6 +14,13 @@ include: "rules/drive.smk"
 include: "rules/report.smk"
 
 
+# The console's last word: which cases of this run's studies did not complete, where to read why, the index.
+onsuccess:
+    from vdstudy.report.index import run_summary
+
+    print(run_summary(Path("results"), list(PLANS)))
+
+
 rule all:
     default_target: True
     input:

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import json
+import subprocess
 
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
 
-from tests.workflow import LOCAL, ROOT, snakemake
+from tests.workflow import LOCAL, ROOT, SNAKEMAKE, snakemake
 from vdstudy import cli, simulate
 from vdstudy.excitations.obstacle_track import TrackRoad
 from vdstudy.model.system import build_system
@@ -100,3 +101,66 @@ def test_a_failing_case_does_not_stop_the_others_and_the_report_lists_it(study):
     report = (results / "report.html").read_text()
     assert FAILING in report and "no physical static equilibrium" in report
     assert FAILING in (folder / "results/index.html").read_text()
+
+
+# The quarter car with 10 % of its spring rate and a fifth of its preload: at full compression (0.3 m) the spring
+# carries 0.5 kN + 1.6 kN/m × 0.3 m = 0.98 kN < 2.45 kN, the body's weight. No case of any kind can start.
+OFFSET = {"offset": "20 mm"}
+SOFT_STUDIES = {
+    "soft_sensitivity": {
+        "kind": "sensitivity",
+        "speed": "30 km/h",
+        "excitation": STUDY["excitation"],
+        "channels": ["suspension_deflection"],
+        "sensitivity": {"parameters": ["suspension_damping"], "relative_step": 0.1, "scheme": "central"},
+    },
+    "soft_sweep": {
+        "kind": "sweep",
+        "excitation": {
+            "kind": "random_track",
+            **{"psd": "fra", "profile_class": 6, "seed": 1, "length": "20 m", "fade_in": "5 m"},
+        },
+        "channels": ["tire_force"],
+        "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}],
+        "sweep": {
+            "axes": [{"kind": "speed", "label": "speed", "unit": "km/h", "values": ["40 km/h", "50 km/h"]}],
+            "rational": "kdv",
+        },
+    },
+    "soft_critical_damping": {
+        "kind": "critical_damping",
+        "critical_damping": {
+            "damping_group": "suspension_damping",
+            "modes": [{"name": "Z", "channel": "body_displacement", "offsets": [{"joint": "sprung_bounce", **OFFSET}]}],
+            "scales": [1.0, 2.0],
+            "duration": "0.5 s",
+        },
+    },
+}
+
+
+def test_studies_whose_every_case_fails_end_in_reports_the_index_and_the_console(tmp_path):
+    vehicle = (ROOT / "vehicles/quarter_car.yaml").read_text()
+    vehicle = vehicle.replace("rate: 16 kN/m, preload: -2.4525 kN", "rate: 1.6 kN/m, preload: -0.5 kN")
+    (tmp_path / "soft.yaml").write_text(vehicle)
+    for name, settings in SOFT_STUDIES.items():
+        study = {"name": name, "title": name, "vehicle": "soft.yaml", "verify_kinematics": False, **settings}
+        (tmp_path / f"{name}.yaml").write_text(yaml.safe_dump(study, sort_keys=False))
+    files = " ".join(f"{name}.yaml" for name in SOFT_STUDIES)
+    command = [*SNAKEMAKE, *LOCAL, "--config", f"studies={files}"]
+    result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-5000:] + result.stderr[-5000:]
+    index = (tmp_path / "results/index.html").read_text()
+    for name in SOFT_STUDIES:
+        results = tmp_path / "results" / name
+        records = [json.loads(p.read_text()) for p in (results / "cases").glob("*.json")]
+        assert records and {r["status"] for r in records} == {"failed"}
+        assert all(r["reason"].startswith("no physical static equilibrium") for r in records)
+        report = (results / "report.html").read_text()
+        for record in records:
+            assert record["case"]["name"] in report
+        assert report.count("cannot carry its load") >= len(records)
+        assert (results / "report.pdf").stat().st_size > 0
+        assert f"{len(records)} failed" in index
+        assert f"{name}: {len(records)} failed of {len(records)}" in result.stdout
+    assert "Index of every study: results/index.html" in result.stdout

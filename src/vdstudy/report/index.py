@@ -1,4 +1,5 @@
-"""The run's index, results/index.html: every study's kind, status and links to its HTML and PDF reports.
+"""The index, results/index.html: every study found under results/ with its kind, status, the time of its last
+report and links to its HTML and PDF reports; the studies of the run that wrote it come first.
 
 A study's title, kind and planned cases come from its summary.json (written with its report), its status
 from its case records `cases/<case>.json` and the other parts its kind lists in summary.json (e.g. an
@@ -10,7 +11,8 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from datetime import UTC, datetime
 from pathlib import Path
 
 from vdstudy.files import atomic_write
@@ -32,6 +34,8 @@ class StudyEntry:
     failed: list[str]
     missing: list[str]
     links: dict[str, str]
+    reported: str  # when summary.json (written with the report) was last written, UTC, to the minute
+    in_run: bool = True  # one of the studies of the run that wrote the index
 
     @property
     def status(self) -> str:
@@ -68,16 +72,44 @@ def study_entry(directory: Path, index_folder: Path) -> StudyEntry:
             for label, file in FORMATS.items()
             if (directory / file).is_file()
         },
+        reported=datetime.fromtimestamp((directory / SUMMARY).stat().st_mtime, UTC).strftime("%Y-%m-%d %H:%M UTC"),
     )
+
+
+def study_folders(results: Path) -> list[Path]:
+    """Every folder under `results` that holds a study's summary.json, by name."""
+    return sorted(p.parent for p in results.glob(f"*/{SUMMARY}"))
 
 
 def render_index(results: Path, out: Path, studies: Sequence[str] = ()) -> None:
-    """Write the index of `studies` (folder names under `results`; default: every folder with a summary.json)."""
-    folders = [results / name for name in studies] or sorted(p.parent for p in results.glob(f"*/{SUMMARY}"))
-    entries = [study_entry(folder, out.parent) for folder in folders]
+    """Write the index of every study under `results`; `studies` (folder names) are the run's, listed first (the
+    others are marked as from earlier runs)."""
+    run = [results / name for name in studies]
+    earlier = [folder for folder in study_folders(results) if folder not in run]
+    entries = [study_entry(folder, out.parent) for folder in run]
+    entries += [replace(study_entry(folder, out.parent), in_run=False) for folder in earlier]
     html = (
         environment()
         .get_template("index.html.j2")
-        .render(css=stylesheet(), entries=entries, version=version("vdstudy"))
+        .render(css=stylesheet(), entries=entries, version=version("vdstudy"), of_run=bool(studies))
     )
     atomic_write(out, lambda p: p.write_text(html, encoding="utf-8"))
+
+
+def run_summary(results: Path, studies: Sequence[str]) -> str:
+    """What the console shows at the end of a run: per study of `studies` that has a case that did not complete,
+    which ones and where to read why; then where the index is."""
+    lines = []
+    for name in studies:
+        folder = results / name
+        if not (folder / SUMMARY).is_file():
+            continue
+        entry = study_entry(folder, results)
+        if entry.status != "complete":
+            where = folder / FORMATS["HTML"]
+            lines.append(
+                f"{entry.study}: {entry.status} of {entry.cases} ({', '.join(entry.failed + entry.missing)}); "
+                f"why: {where}#cases"
+            )
+    lines.append(f"Index of every study: {results / 'index.html'}")
+    return "\n".join(lines)

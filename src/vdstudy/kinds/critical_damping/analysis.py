@@ -23,7 +23,7 @@ from vdstudy.analysis.modal import state_matrix
 from vdstudy.kinds.critical_damping import case_name
 from vdstudy.model.channels import channel_measure
 from vdstudy.model.kinematics import KINEMATICS
-from vdstudy.model.statics import solve_static_equilibrium
+from vdstudy.model.statics import StaticEquilibriumError, solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan
 from vdstudy.scaling import scaled_vehicle, total_damping
@@ -186,9 +186,12 @@ def critical_damping_table(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFr
                     *zip(*complete, strict=True), settings.overshoot_tolerance
                 )
                 results.append(("free_oscillation", scale, low, high, "; ".join(filter(None, [note, *notes]))))
-            eigen, note = from_eigenvalues(
-                vehicle, settings.damping_group, channel, settings.scales[0], settings.scales[-1]
-            )
+            try:
+                eigen, note = from_eigenvalues(
+                    vehicle, settings.damping_group, channel, settings.scales[0], settings.scales[-1]
+                )
+            except StaticEquilibriumError as exc:  # no rest position to linearize at: a result, stated
+                eigen, note = np.nan, f"not linearized: {exc}"
             results.append(("eigenvalues", eigen, np.nan, np.nan, note))
             for method, scale, low, high, note in results:
                 critical = scale * total / 1e3

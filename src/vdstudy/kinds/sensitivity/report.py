@@ -113,6 +113,8 @@ def sensitivity_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
     channels = [plan.loaded.vehicle.channel(n) for n in plan.loaded.channels]
     labels = {c.name: c.label or c.name for c in channels}
     main = main_step(table, plan)
+    if main.empty:  # the baseline failed: nothing to differentiate (the Cases section says why)
+        return {"settings": settings, "missing": True}
     parameters = list(settings.parameters)
     axles = {g.title: list(g.channels) for g in settings.groups} or {"All channels": list(labels)}
     figures = [
@@ -125,6 +127,7 @@ def sensitivity_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
     step = settings.step_study
     return {
         "settings": settings,
+        "missing": False,
         "figures": figures,
         "values_table": Markup(values_table_html(main, labels, parameters)),
         "rankings": rankings,

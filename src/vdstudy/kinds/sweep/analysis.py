@@ -34,16 +34,20 @@ def sweep_table(plan: StudyPlan, results: Path) -> pd.DataFrame:
             for metric in plan.loaded.study.metrics:
                 row[metric.name] = metrics[(case.name, metric.name, window)]
         rows.append(row)
-    return pd.DataFrame(rows)
+    names = [metric.name for metric in plan.loaded.study.metrics]
+    return pd.DataFrame(rows, columns=["case", *(a.label for a in settings.axes), "status", *names])
 
 
 def rational_range(table: pd.DataFrame, plan: StudyPlan) -> dict | None:
-    """The first axis' values whose metric, averaged over the other axis, is within the tolerance of the best."""
+    """The first axis' values whose metric, averaged over the other axis, is within the tolerance of the best;
+    None without a rule or without a complete case."""
     settings = plan.loaded.study.sweep
     if settings.rational is None:
         return None
     axis = settings.axes[0].label
-    means = table.groupby(axis, sort=False)[settings.rational].mean()
+    means = table.groupby(axis, sort=False)[settings.rational].mean().dropna()
+    if means.empty:
+        return None
     best = means.min()
     chosen = means[means <= best * (1 + settings.rational_tolerance)]
     return {

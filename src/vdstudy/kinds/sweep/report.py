@@ -18,7 +18,7 @@ def grid(table: pd.DataFrame, plan: StudyPlan, metric: str) -> pd.DataFrame:
     axes = [a.label for a in plan.loaded.study.sweep.axes]
     if len(axes) == 1:
         return table.set_index(axes[0])[[metric]]
-    return table.pivot_table(index=axes[0], columns=axes[1], values=metric, sort=False)
+    return table.pivot_table(index=axes[0], columns=axes[1], values=metric, sort=False, dropna=False)
 
 
 def grid_html(frame: pd.DataFrame, caption: str) -> Markup:
@@ -61,7 +61,11 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
             {
                 "name": metric.name,
                 "table": grid_html(frame, caption),
-                "figure": svg(heat_map(frame, metric.name, row_label, column_label or metric.name)),
+                "figure": (
+                    svg(heat_map(frame, metric.name, row_label, column_label or metric.name))
+                    if frame.notna().to_numpy().any()
+                    else None
+                ),
             }
         )
     failed = table[table["status"] != "complete"]["case"].tolist()
