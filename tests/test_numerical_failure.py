@@ -105,7 +105,6 @@ def test_a_failing_case_does_not_stop_the_others_and_the_report_lists_it(study):
 
 # The quarter car with 10 % of its spring rate and a fifth of its preload: at full compression (0.3 m) the spring
 # carries 0.5 kN + 1.6 kN/m × 0.3 m = 0.98 kN < 2.45 kN, the body's weight. No case of any kind can start.
-OFFSET = {"offset": "20 mm"}
 SOFT_STUDIES = {
     "soft_sensitivity": {
         "kind": "sensitivity",
@@ -118,7 +117,11 @@ SOFT_STUDIES = {
         "kind": "sweep",
         "excitation": {
             "kind": "random_track",
-            **{"psd": "fra", "profile_class": 6, "seed": 1, "length": "20 m", "fade_in": "5 m"},
+            "psd": "fra",
+            "profile_class": 6,
+            "seed": 1,
+            "length": "20 m",
+            "fade_in": "5 m",
         },
         "channels": ["tire_force"],
         "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}],
@@ -131,7 +134,13 @@ SOFT_STUDIES = {
         "kind": "critical_damping",
         "critical_damping": {
             "damping_group": "suspension_damping",
-            "modes": [{"name": "Z", "channel": "body_displacement", "offsets": [{"joint": "sprung_bounce", **OFFSET}]}],
+            "modes": [
+                {
+                    "name": "Z",
+                    "channel": "body_displacement",
+                    "offsets": [{"joint": "sprung_bounce", "offset": "20 mm"}],
+                }
+            ],
             "scales": [1.0, 2.0],
             "duration": "0.5 s",
         },
