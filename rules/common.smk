@@ -2,8 +2,6 @@
 import sys
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
-
 from vdstudy.plan import make_plan
 from vdstudy.registry import registry, study_kind
 from vdstudy.schema.errors import InputError
@@ -20,15 +18,21 @@ def study_paths():
     return [Path(p) for p in given]
 
 
+def stop(message):
+    """End the run before any job with the tool's message alone (no traceback of the workflow files)."""
+    print(f"error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def load_plans():
     plans = {}
     for path in study_paths():
         try:
             plan = make_plan(path)
         except InputError as exc:
-            raise WorkflowError(str(exc)) from None
+            stop(exc)
         if plan.name in plans:
-            raise WorkflowError(
+            stop(
                 f"{path}: study name {plan.name!r} is also used by {plans[plan.name].loaded.path}"
             )
         plans[plan.name] = plan

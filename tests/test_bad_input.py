@@ -378,6 +378,22 @@ def test_applied_load_on_an_unknown_body(tmp_path):
     _vehicle_error(tmp_path, data, "force_elements[2].body: force element 'push': body 'chassis' does not exist")
 
 
+def test_a_tire_on_the_world_is_not_reported_as_a_missing_body(tmp_path):
+    data = _vehicle()
+    data["force_elements"][1]["body"] = "world"
+    _vehicle_error(
+        tmp_path, data, "force_elements[1].body: force element 'tire': a tire_contact acts on a body, not on the world"
+    )
+
+
+def test_an_empty_study_file_says_it_is_empty(tmp_path):
+    path = tmp_path / "study.yaml"
+    path.write_text("# nothing yet\n")
+    with pytest.raises(InputError) as caught:
+        load_study(path)
+    assert str(caught.value) == f"{path}: the file is empty (or holds only comments)"
+
+
 def test_variant_removing_an_unknown_element(tmp_path):
     data = _vehicle(variants=[{"name": "soft", "remove": ["suspension", "shock"]}])
     _vehicle_error(tmp_path, data, "variants[0].remove[1]: variant 'soft': force element 'shock' does not exist")

@@ -41,9 +41,11 @@ def test_an_invalid_study_stops_the_run_before_any_job(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(TINY.read_text().replace("speed: 30 km/h", "speed: 30 kg"))
     result = run(["-n", "--cores", "1", "--config", f"studies={bad}"], tmp_path)
-    assert result.returncode != 0
-    output = result.stdout + result.stderr
-    assert f"{bad}: speed:" in output and "is not a speed" in output
+    assert result.returncode == 2
+    assert (
+        result.stderr
+        == f"error: {bad}: speed: '30 kg' is not a speed (its unit kg is [mass]; expected something like 'km/h')\n"
+    )  # the tool's words only
     assert not (tmp_path / "results").exists()
 
 

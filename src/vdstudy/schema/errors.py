@@ -117,6 +117,8 @@ def read_yaml(path: Path) -> dict:
         data = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
         raise InputError(f"{path}: not valid YAML ({exc})") from None
+    if data is None:
+        raise InputError(f"{path}: the file is empty (or holds only comments)")
     if not isinstance(data, dict):
         raise InputError(f"{path}: expected a mapping of keys at the top level")
     return data

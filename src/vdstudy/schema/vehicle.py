@@ -205,7 +205,12 @@ class Vehicle(Strict):
                         ("force_elements", i, end, "body"), f"{where}: body {attachment.body!r} does not exist"
                     )
             if isinstance(e, TireContact | AppliedLoad) and e.body not in bodies:
-                raise LocatedError(("force_elements", i, "body"), f"{where}: body {e.body!r} does not exist")
+                problem = (
+                    f"a {e.kind} acts on a body, not on the world"
+                    if e.body == WORLD
+                    else f"body {e.body!r} does not exist"
+                )
+                raise LocatedError(("force_elements", i, "body"), f"{where}: {problem}")
             if isinstance(e, JointSpring):
                 if e.joint not in joints:
                     raise LocatedError(("force_elements", i, "joint"), f"{where}: joint {e.joint!r} does not exist")
