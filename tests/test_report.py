@@ -175,10 +175,14 @@ def test_report_shows_table_comparison_and_run(tmp_path, study):
     assert "A &lt;small&gt; test study &amp; its report." in html  # autoescaped
 
 
-def test_accuracy_check_names_the_largest_change(tmp_path, study):
+def test_the_accuracy_check_bounds_the_error_by_the_largest_change(tmp_path, study):
     text = " ".join(_render(tmp_path, study).split())
-    assert "changes no extreme by more than <strong>0.04 mm</strong> (suspension, 2nd obst., min)." in text
-    assert "Rerunning case <code>baseline</code> at accuracy 1e-05 (case <code>baseline-tight</code>)" in text
+    # the largest change, 0.04 mm, divided by 1 − 0.1
+    assert (
+        "Numerical error (integration and output sampling) of the extremes of case <code>baseline</code>: "
+        "<strong>≤ 0.044 mm</strong> (largest: suspension, 2nd obst., min)."
+    ) in text
+    assert "its rerun at accuracy 1e-05, output every 0.1 ms (case <code>baseline-tight</code>)" in text
 
 
 def test_report_is_self_contained_with_inline_figure(tmp_path, study):

@@ -26,7 +26,8 @@ class Offset:
 @dataclass(frozen=True)
 class Case:
     """One simulation of a study, fully resolved: solver accuracy, element kinematics, parameter-group scale
-    factors, the vehicle variant, the speed, the run length, the extreme-value windows and the initial offsets.
+    factors, the vehicle variant, the speed, the run length, the extreme-value windows, the initial offsets and
+    the output step.
 
     A kind creates its cases from the study's baseline case; `vdstudy.plan.resolved` then fills in speed,
     duration, windows and offsets from the study, so every consumer reads them here.
@@ -40,11 +41,15 @@ class Case:
     speed: float | None = None  # m/s; a sweep's speed axis, else the study's speed
     scales: dict[str, float] = field(default_factory=dict)
     check_of: str | None = None  # the case this one reruns with `check` changed
-    check: str | None = None  # "accuracy": 10× tighter accuracy; "kinematics": exact kinematics
+    check: str | None = None  # "accuracy": 10× tighter accuracy and output step; "kinematics": exact kinematics
+    output_step: float = 0.0  # s: the time step of the sampled histories (0: not resolved yet)
     duration: float = 0.0  # s: the run length (a static load: its load factors 0-1)
     windows: tuple[Window, ...] = ()
     offsets: tuple[Offset, ...] = ()  # from its kind (e.g. its mode's) or the study's initial_offset excitation
 
     def describe_check(self) -> str:
         """What a check case changes, in words (for reports)."""
-        return {"accuracy": f"at accuracy {self.accuracy:.0e}", "kinematics": "with exact kinematics"}[self.check]
+        return {
+            "accuracy": f"at accuracy {self.accuracy:.0e}, output every {self.output_step * 1e3:g} ms",
+            "kinematics": "with exact kinematics",
+        }[self.check]

@@ -28,6 +28,8 @@ def _simulate(args) -> int:
         record = {"study": plan.name, "case": {"name": case.name}, "status": "failed", "reason": str(exc)}
         histories = pd.DataFrame({"time_s": []})
         print(f"case {case.name} of {plan.name} FAILED: {exc}", file=sys.stderr)
+    if record["status"] == "implausible":
+        print(f"case {case.name} of {plan.name} is IMPLAUSIBLE: {record['reason']}", file=sys.stderr)
     write_case(histories, record, Path(args.parquet), Path(args.record))
     return 0
 

@@ -15,6 +15,7 @@ from vdstudy.registry import resolve, study_kind
 
 # Check cases rerun a case with one numerical or modelling choice changed; their names carry a suffix.
 CHECK_SUFFIX = {"accuracy": "-tight", "kinematics": "-exact"}
+ACCURACY_CHECK_FACTOR = 10  # the accuracy check's accuracy and output step are this much finer
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,8 @@ def _duration_and_windows(loaded: LoadedStudy, speed: float | None) -> tuple[flo
 
 def resolved(loaded: LoadedStudy, case: Case) -> Case:
     """`case` with the study's speed unless it has its own (a sweep's), the duration and windows of the study's
-    excitation at that speed, and the initial offsets of its kind (e.g. its mode's) or of the excitation."""
+    excitation at that speed, the initial offsets of its kind (e.g. its mode's) or of the excitation, and the
+    study's output step unless it has its own (an accuracy check's)."""
     speed = case.speed or loaded.study.speed
     duration, windows = _duration_and_windows(loaded, speed)
     offsets = study_kind(loaded.study.kind).offsets(loaded, case)
@@ -98,12 +100,13 @@ def resolved(loaded: LoadedStudy, case: Case) -> Case:
         duration=duration,
         windows=windows,
         offsets=tuple(Offset(o.joint, o.coordinate, o.offset) for o in offsets),
+        output_step=case.output_step or loaded.study.solver.output_step,
     )
 
 
 def make_plan(path: str | Path) -> StudyPlan:
     """Load the study file at `path` and expand it into its cases: its kind's main cases, then the checks of
-    the first (10× tighter accuracy, exact kinematics); the kind checks what needs the plan."""
+    the first (10× tighter accuracy and output step, exact kinematics); the kind checks what needs the plan."""
     loaded = load_study(path)
     study = loaded.study
     kind = study_kind(study.kind)
@@ -118,16 +121,17 @@ def make_plan(path: str | Path) -> StudyPlan:
 
 
 def check_cases(cases: list[Case], study) -> list[Case]:
-    """The accuracy check (10× tighter accuracy) and, for linearized studies, the exact-kinematics check."""
+    """The accuracy check (10× tighter accuracy, 10× finer output step: it sees the integrator's and the output
+    sampling's error of the extremes) and, for linearized studies, the exact-kinematics check."""
     checks = []
     for case in cases:
         if study.verify_accuracy:
-            tighter = case.accuracy / 10
             checks.append(
                 replace(
                     case,
                     name=case.name + CHECK_SUFFIX["accuracy"],
-                    accuracy=tighter,
+                    accuracy=case.accuracy / ACCURACY_CHECK_FACTOR,
+                    output_step=case.output_step / ACCURACY_CHECK_FACTOR,
                     check_of=case.name,
                     check="accuracy",
                 )

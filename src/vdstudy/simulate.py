@@ -16,6 +16,7 @@ from vdstudy.cases import Case
 from vdstudy.excitations import road_of
 from vdstudy.files import atomic_write
 from vdstudy.loading import LoadedStudy
+from vdstudy.model import plausibility
 from vdstudy.model.channels import channel_values, tire_lift_off
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
@@ -64,9 +65,15 @@ def check_finite(times: np.ndarray, values: np.ndarray, names: list[str], what: 
 
 
 def integrate(
-    system: VehicleSystem, x0: np.ndarray, duration: float, solver: Solver, accuracy: float | None = None
+    system: VehicleSystem,
+    x0: np.ndarray,
+    duration: float,
+    solver: Solver,
+    accuracy: float | None = None,
+    output_step: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
-    """Integrate from state x0 for `duration` [s]; states sampled every solver.output_step from dense output."""
+    """Integrate from state x0 for `duration` [s]; states sampled every `output_step` [s] (default the solver's)
+    from dense output."""
     simulator = Simulator(system.diagram)
     simulator.get_mutable_context().SetContinuousState(x0)
     accuracy = accuracy or solver.accuracy
@@ -86,7 +93,7 @@ def integrate(
         time_reached = simulator.get_context().get_time()
         raise IntegrationError(f"the integrator failed at t = {time_reached:.4f} s: {exc}") from exc
     trajectory = integrator.StopDenseIntegration()
-    times = np.arange(0.0, duration + 1e-12, solver.output_step)
+    times = np.arange(0.0, duration + 1e-12, output_step or solver.output_step)
     statistics = {
         "steps": integrator.get_num_steps_taken(),
         "derivative_evaluations": integrator.get_num_derivative_evaluations(),
@@ -98,7 +105,8 @@ def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):
     """(times, states, static q, how the equilibrium was solved, statistics) of the run from static equilibrium."""
     equilibrium = solve_static_equilibrium(system)
     x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, case.offsets))
-    times, states, statistics = integrate(system, x0, duration, plan.loaded.study.solver, case.accuracy)
+    solver = plan.loaded.study.solver
+    times, states, statistics = integrate(system, x0, duration, solver, case.accuracy, case.output_step)
     statics = {
         "method": f"solved: {equilibrium.method}",
         "residual": equilibrium.residual,
@@ -117,7 +125,8 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     duration, windows, speed = case.duration, case.windows, case.speed
     system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics)
     sim0 = time.perf_counter()
-    if study.excitation is not None and study.excitation.kind == "static_load":
+    static = study.excitation is not None and study.excitation.kind == "static_load"
+    if static:
         times, states, q_static, statics, statistics = static_load_run(system, study.excitation.steps)
     else:
         times, states, q_static, statics, statistics = _drive(plan, case, system, duration)
@@ -127,16 +136,19 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     check_finite(times, np.array(list(values.values())), list(values), "channel")
     lift_off = tire_lift_off(system, times, states)
     histories = pd.DataFrame({"time_s": times, **values})
+    implausible = plausibility.findings(system, times, states, q_static, static)
     record = {
         "study": plan.name,
         "case": asdict(case),
-        "status": "complete",
+        "status": "implausible" if implausible else "complete",
+        **({"reason": "; ".join(f"{f.check}: {f.message}" for f in implausible)} if implausible else {}),
+        "plausibility": [asdict(f) for f in implausible],
         "vehicle": vehicle.name,
         "speed_m_per_s": speed,
         "duration_s": duration,
         "windows": [asdict(w) for w in windows],
         "channels": {n: _channel_info(vehicle, n) for n in plan.loaded.channels},
-        "solver": {**study.solver.model_dump(), "accuracy": case.accuracy},
+        "solver": {**study.solver.model_dump(), "accuracy": case.accuracy, "output_step": case.output_step},
         "kinematics": case.kinematics,
         "tire_lift_off": lift_off,
         "static_equilibrium": statics,

@@ -60,12 +60,13 @@ def channel_measure(model: PlantModel, channel) -> PointPair | JointCoordinate:
 
 
 def tire_lift_off(system: VehicleSystem, times: np.ndarray, states: np.ndarray) -> dict[str, dict]:
-    """Per tire: total time off the road [s] (compression ≤ 0) and the number of lift-offs, from samples."""
-    compression, _, _ = system.forces.evaluate(times, states)
+    """Per tire: total time off the road [s], the samples with zero contact force (the tire carries nothing, also
+    while still compressed but rebounding faster than its damping lets it push), and the number of lift-offs."""
+    _, _, force = system.forces.evaluate(times, states)
     step = float(times[1] - times[0]) if times.size > 1 else 0.0
     result = {}
     for i in system.forces.tire_index:
-        off = compression[i] <= 0.0
+        off = force[i] <= 0.0
         result[system.forces.names[i]] = {
             "time_off_s": float(off.sum() * step),
             "lift_offs": int(np.count_nonzero(off[1:] & ~off[:-1]) + (1 if off.size and off[0] else 0)),

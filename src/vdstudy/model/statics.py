@@ -20,8 +20,9 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
 from vdstudy.model.kinematics import KINEMATICS, element_measures
+from vdstudy.model.plausibility import design_length
 from vdstudy.model.system import VehicleSystem
-from vdstudy.schema.elements import AppliedLoad, TwoPointElement
+from vdstudy.schema.elements import AppliedLoad
 
 # hybr first; Levenberg-Marquardt where hybr stalls at a just-touching tire (a kink of its law); options per nq
 ROOT_FINDERS = {
@@ -112,11 +113,7 @@ def check_lengths(system: VehicleSystem, q: np.ndarray) -> None:
         kinematics = KINEMATICS["linearized"](element_measures(system.vehicle, system.plant_model), system.plant_model)
     deflection = kinematics.q_rows @ q
     for element, s in zip(system.vehicle.force_elements, deflection, strict=True):
-        if not isinstance(element, TwoPointElement):
-            continue
-        span = np.subtract(element.b.point, element.a.point)
-        direction = np.asarray(element.direction if element.direction is not None else span, dtype=float)
-        length = float(span @ direction) / np.linalg.norm(direction)  # along the element, design configuration
+        length = design_length(element)
         if length > 1e-9 and length + s <= 0.0:
             raise StaticEquilibriumError(
                 f"no physical static equilibrium: force element {element.name!r} would be compressed by "

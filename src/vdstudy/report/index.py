@@ -33,6 +33,7 @@ class StudyEntry:
     cases: int
     failed: list[str]
     missing: list[str]
+    implausible: list[str]  # complete runs that failed a plausibility check (vdstudy.model.plausibility)
     links: dict[str, str]
     reported: str  # when summary.json (written with the report) was last written, UTC, to the minute
     in_run: bool = True  # one of the studies of the run that wrote the index
@@ -40,10 +41,13 @@ class StudyEntry:
     @property
     def status(self) -> str:
         """'complete', or e.g. '1 failed', '1 failed, 2 missing' (of the planned cases)."""
-        parts = [
-            f"{len(names)} {word}" for names, word in ((self.failed, "failed"), (self.missing, "missing")) if names
-        ]
-        return ", ".join(parts) or "complete"
+        groups = ((self.failed, "failed"), (self.implausible, "implausible"), (self.missing, "missing"))
+        return ", ".join(f"{len(names)} {word}" for names, word in groups if names) or "complete"
+
+    @property
+    def unfinished(self) -> list[str]:
+        """The cases (and parts) that did not complete, failed first."""
+        return self.failed + self.implausible + self.missing
 
 
 def read_summary(directory: Path) -> dict:
@@ -67,6 +71,7 @@ def study_entry(directory: Path, index_folder: Path) -> StudyEntry:
         cases=len(statuses),
         failed=[name for name, status in statuses.items() if status == "failed"],
         missing=[name for name, status in statuses.items() if status == "missing"],
+        implausible=[name for name, status in statuses.items() if status == "implausible"],
         links={
             label: Path(os.path.relpath(directory / file, index_folder)).as_posix()
             for label, file in FORMATS.items()
@@ -108,8 +113,7 @@ def run_summary(results: Path, studies: Sequence[str]) -> str:
         if entry.status != "complete":
             where = folder / FORMATS["HTML"]
             lines.append(
-                f"{entry.study}: {entry.status} of {entry.cases} ({', '.join(entry.failed + entry.missing)}); "
-                f"why: {where}#cases"
+                f"{entry.study}: {entry.status} of {entry.cases} ({', '.join(entry.unfinished)}); why: {where}#cases"
             )
     lines.append(f"Index of every study: {results / 'index.html'}")
     return "\n".join(lines)

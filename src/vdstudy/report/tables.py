@@ -116,18 +116,28 @@ class LargestChange:
     cell: str  # "<channel label>, <obstacle>, <min|max>"
 
 
+# The accuracy check's own numerical error is taken as at most this share of its case's: its accuracy and output
+# step are 10× finer, and an error-controlled integrator's error shrinks about in proportion to its accuracy, the
+# output sampling's error of an extreme with the step (at a kink) or its square (at a smooth peak). Then
+# e ≤ |d| + RATIO · e, so e ≤ |d| / (1 − RATIO) for a difference d of case and check (tests/test_error_bound.py).
+CHECK_ERROR_RATIO = 0.1
+
+
 @dataclass(frozen=True)
 class AccuracyCheck:
-    """How much the extremes of a case change when it is rerun with one choice changed (`what`)."""
+    """How much the extremes of a case change when it is rerun with one choice changed (`what`); for the accuracy
+    check, the largest changes are the bound of the case's numerical error, |d| / (1 − error_ratio)."""
 
     case: str
     check: str
-    what: str  # e.g. "at accuracy 1e-05", "with exact kinematics"
+    what: str  # e.g. "at accuracy 1e-05, output every 0.1 ms", "with exact kinematics"
     largest_changes: list[LargestChange]  # one per channel unit; empty when either case has no extremes
+    error_ratio: float | None = None  # the accuracy check: its error's assumed largest share of the case's
 
 
 def accuracy_checks(plan: StudyPlan, extremes: pd.DataFrame, labels: Mapping[str, str]) -> list[AccuracyCheck]:
-    """One AccuracyCheck per check case of the plan, comparing it with the case it reruns."""
+    """One AccuracyCheck per check case of the plan, comparing it with the case it reruns (the accuracy check:
+    the error bound of the case's extremes)."""
     checks = []
     for check in plan.cases:
         if check.check_of is None:
@@ -142,12 +152,14 @@ def accuracy_checks(plan: StudyPlan, extremes: pd.DataFrame, labels: Mapping[str
             [pair.assign(value=v, change=(pair[v] - pair[f"{v}_check"]).abs()) for v in EXTREMES],
             ignore_index=True,
         )
+        ratio = CHECK_ERROR_RATIO if check.check == "accuracy" else None
+        factor = 1 / (1 - ratio) if ratio else 1.0
         largest = [
-            LargestChange(float(row["change"]), unit, _cell(row, labels))
+            LargestChange(float(row["change"]) * factor, unit, _cell(row, labels))
             for unit, group in changes.groupby("unit", sort=True)
             for row in [group.loc[group["change"].idxmax()]]
         ]
-        checks.append(AccuracyCheck(case.name, check.name, check.describe_check(), largest))
+        checks.append(AccuracyCheck(case.name, check.name, check.describe_check(), largest, ratio))
     return checks
 
 

@@ -1,0 +1,57 @@
+"""The report's numerical-error bound of the extremes holds against a converged answer (quarter car, two
+obstacles, 10 and 43 km/h; at 43 km/h the tire lifts off)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pandas as pd
+import pytest
+
+from tests.conftest import ROOT
+from vdstudy.analysis.extremes import case_extremes
+from vdstudy.plan import make_plan
+from vdstudy.report.tables import CHECK_ERROR_RATIO, accuracy_checks
+from vdstudy.simulate import run_case
+
+pytestmark = pytest.mark.slow
+
+# Accuracy 1e-9 with output every 0.01 ms differs from 1e-10 every 0.005 ms by at most 2.2e-7 (mm, kN) at 43 km/h,
+# 1e4 times less than the errors it measures here.
+CONVERGED = {"accuracy": 1e-9, "output_step": 1e-5}
+
+
+def _extremes(plan, case) -> pd.DataFrame:
+    histories, record = run_case(plan, case)
+    return case_extremes(histories, record)
+
+
+@pytest.mark.parametrize("speed", ["10 km/h", "43 km/h"])
+def test_the_stated_bound_holds_against_the_converged_answer_and_the_old_statement_does_not(tmp_path, speed):
+    study = (ROOT / "tests/fixtures/quarter_car_two_obstacles.yaml").read_text()
+    study = study.replace("../../vehicles/", f"{ROOT}/vehicles/").replace("speed: 30 km/h", f"speed: {speed}")
+    (tmp_path / "study.yaml").write_text(study + "verify_kinematics: false\n")
+    plan = make_plan(tmp_path / "study.yaml")
+    main, tight = plan.case("baseline"), plan.case("baseline-tight")
+    assert (tight.accuracy, tight.output_step) == pytest.approx((main.accuracy / 10, main.output_step / 10))
+    extremes = pd.concat([_extremes(plan, main), _extremes(plan, tight)], ignore_index=True)
+    converged = _extremes(plan, replace(main, **CONVERGED)).set_index(["channel", "window"])
+    ours = extremes[extremes["case"] == "baseline"].set_index(["channel", "window"])
+    checked = extremes[extremes["case"] == "baseline-tight"].set_index(["channel", "window"])
+    error = (ours[["min", "max"]] - converged[["min", "max"]]).abs()
+    bound = (ours[["min", "max"]] - checked[["min", "max"]]).abs() / (1 - CHECK_ERROR_RATIO)
+    assert (error <= bound + 1e-9).all().all(), pd.concat({"error": error, "bound": bound}, axis=1)
+    # the report states, per unit, the largest of these bounds
+    labels = {name: name for name in plan.loaded.channels}
+    (check,) = accuracy_checks(plan, extremes, labels)
+    stated = {change.unit: change.size for change in check.largest_changes}
+    units = ours["unit"]
+    for unit in stated:
+        assert stated[unit] == pytest.approx(bound[units == unit].to_numpy().max(), rel=1e-12)
+        assert error[units == unit].to_numpy().max() <= stated[unit]
+    # the first round's statement, a rerun at 10× tighter accuracy but the same output step, missed the sampling
+    # error: its largest change is below the true error of the suspension's extremes
+    same_step = _extremes(plan, replace(tight, output_step=main.output_step)).set_index(["channel", "window"])
+    old = (ours[["min", "max"]] - same_step[["min", "max"]]).abs()
+    length = units == "mm"
+    assert old[length].to_numpy().max() < error[length].to_numpy().max()
