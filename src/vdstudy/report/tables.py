@@ -80,7 +80,7 @@ def extremes_table_html(
     reference_label: str,
     caption: str,
 ) -> str:
-    """Table 1 as HTML: per channel ours (1 decimal) and, given a reference, the paper's (0) and ours − paper.
+    """Table 1 as HTML: per channel ours (1 decimal) and, given a reference, the paper's (as given) and ours − paper.
 
     `headers` maps channel name to its column header (label and unit).
     """
@@ -94,7 +94,7 @@ def extremes_table_html(
             reference = paper[channel].reindex(ours.index)
             parts[(header, reference_label)] = reference
             parts[(header, f"ours − {reference_label}")] = ours[channel] - reference
-            formats[(header, reference_label)] = "{:.0f}"
+            formats[(header, reference_label)] = "{:g}"  # as the reference gives it
             formats[(header, f"ours − {reference_label}")] = _difference
     table = pd.DataFrame(parts)
     table.index = pd.MultiIndex.from_tuples([(window_label(k), value) for k, value in ours.index])

@@ -11,6 +11,7 @@ from matplotlib.figure import Figure
 from vdstudy.kinds.sweep.analysis import rational_range
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
+from vdstudy.report.templates import significant
 
 
 def grid(table: pd.DataFrame, plan: StudyPlan, metric: str) -> pd.DataFrame:
@@ -21,16 +22,34 @@ def grid(table: pd.DataFrame, plan: StudyPlan, metric: str) -> pd.DataFrame:
     return table.pivot_table(index=axes[0], columns=axes[1], values=metric, sort=False, dropna=False)
 
 
-def grid_html(frame: pd.DataFrame, caption: str) -> Markup:
-    """A journal-style table; per column the minimum bold and the maximum underlined (as the paper)."""
-    return Markup(
-        frame.style.format("{:.3f}", na_rep="—")
-        .highlight_min(axis=0, props="font-weight: bold")
-        .highlight_max(axis=0, props="text-decoration: underline")
-        .set_caption(caption)
-        .set_table_attributes('class="data sweep"')
-        .to_html()
+def _axis_value(value) -> str:
+    return f"{value:g}" if isinstance(value, float | int) else str(value)
+
+
+def grid_html(frame: pd.DataFrame, caption: str, extremes: bool = True, digits: int = 3) -> Markup:
+    """A journal-style table of `digits` significant digits, axis values as given; with `extremes`, per column
+    the minimum bold and the maximum underlined (as the paper)."""
+    style = (
+        frame.style.format(lambda v: significant(v, digits))
+        .format_index(_axis_value, axis=0)
+        .format_index(_axis_value, axis=1)
     )
+    if extremes:
+        style = style.highlight_min(axis=0, props="font-weight: bold").highlight_max(
+            axis=0, props="text-decoration: underline"
+        )
+    return Markup(style.set_caption(caption).set_table_attributes('class="data sweep"').to_html())
+
+
+def difference(ours: pd.DataFrame, paper: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
+    """ours − paper on the paper's grid (NaN where either has no value), and its mean and largest absolute value
+    and the number of cells compared."""
+    aligned = ours.reindex(index=paper.index, columns=paper.columns)
+    delta = aligned - paper
+    cells = delta.stack().dropna()
+    stats = {"cells": int(cells.size), "mean_abs": float(cells.abs().mean()) if cells.size else None}
+    stats["max_abs"] = float(cells.abs().max()) if cells.size else None
+    return delta, stats
 
 
 def heat_map(frame: pd.DataFrame, title: str, row_label: str, column_label: str) -> Figure:
@@ -75,9 +94,15 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
         paper.columns = [float(c) for c in paper.columns]
         means = paper.mean(axis=1)
         chosen = means[means <= means.min() * (1 + settings.rational_tolerance)]
+        label = plan.loaded.study.reference.label
+        delta, stats = difference(grid(table, plan, study_metrics[0].name), paper)
         reference = {
-            "label": plan.loaded.study.reference.label,
-            "table": grid_html(paper, f"{plan.loaded.study.reference.label}: {study_metrics[0].name}, same layout"),
+            "label": label,
+            "table": grid_html(paper, f"{label}: {study_metrics[0].name}, same layout"),
+            "difference": grid_html(
+                delta, f"Ours − {label}: {study_metrics[0].name}, cell by cell", extremes=False, digits=2
+            ),
+            "agreement": stats,
             "rational": {
                 "best": float(means.idxmin()),
                 "low": float(chosen.index.min()),
