@@ -185,6 +185,17 @@ def test_the_accuracy_check_bounds_the_error_by_the_largest_change(tmp_path, stu
     assert "its rerun at accuracy 1e-05, output every 0.1 ms (case <code>baseline-tight</code>)" in text
 
 
+def test_a_baseline_report_shows_tire_lift_off(tmp_path, study):
+    results = _results(tmp_path, study)
+    record_file = results / "cases/baseline.json"
+    record = json.loads(record_file.read_text())
+    record_file.write_text(json.dumps(record | {"tire_lift_off": {"front_tire": {"time_off_s": 0.0123, "lift_offs": 2}}}))
+    render_report(study, results, tmp_path / "report.html")
+    text = " ".join((tmp_path / "report.html").read_text().split())
+    assert '<section id="lift-off"> <h2>Tire lift-off</h2>' in text
+    assert "<th>front tire</th>" in text and "<td><code>baseline</code></td><td>0.012 (2)</td>" in text
+
+
 def test_report_is_self_contained_with_inline_figure(tmp_path, study):
     html = _render(tmp_path, study)
     assert 'src="http' not in html and 'href="http' not in html

@@ -9,7 +9,7 @@ from vdstudy.plan import StudyPlan, make_plan
 from vdstudy.registry import resolve, study_kind
 from vdstudy.report.pdf import write_pdf
 from vdstudy.report.provenance import provenance, report_command
-from vdstudy.report.sections import Results, read_results, what_was_run
+from vdstudy.report.sections import Results, lift_off, read_results, what_was_run
 from vdstudy.report.summary import write_summary
 from vdstudy.report.tables import case_status
 from vdstudy.report.templates import environment, stylesheet
@@ -30,6 +30,7 @@ def report_html(plan: StudyPlan, results: Results, rendered_by: str) -> str:
             run=what_was_run(plan, results),
             cases=cases,
             unfinished=[row for row in cases if row["status"] != "complete"],
+            lift_off=lift_off(plan, results),
             provenance=provenance(plan, results.records, rendered_by),
             **resolve(kind.report)(plan, results),
         )

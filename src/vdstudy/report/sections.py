@@ -151,3 +151,20 @@ def common_sections(plan: StudyPlan, results: Results) -> dict:
         "main_case": plan.main_case,
         "accuracy_checks": accuracy_checks(plan, results.extremes, labels),
     }
+
+
+ALL_ROWS = 6  # a study with more main cases lists only those in which a tire left the road
+
+
+def lift_off(plan: StudyPlan, results: Results) -> dict | None:
+    """Tire lift-off of the main cases (None for a vehicle without tires): per case each tire's time off the
+    road [s] and number of lift-offs, from the records; beyond ALL_ROWS cases only those where a tire lifted."""
+    cases = [c.name for c in plan.cases if c.check is None and results.completed(c.name)]
+    if not cases or not results.records[cases[0]].get("tire_lift_off"):
+        return None
+    tires = list(results.records[cases[0]]["tire_lift_off"])
+    rows = [{"case": c, "tires": [results.records[c]["tire_lift_off"][t] for t in tires]} for c in cases]
+    lifted = [row for row in rows if any(t["lift_offs"] for t in row["tires"])]
+    shown = rows if len(rows) <= ALL_ROWS else lifted
+    return {"tires": tires, "rows": shown, "complete": len(rows), "lifted": len(lifted)}
+

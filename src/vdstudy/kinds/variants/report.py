@@ -79,18 +79,6 @@ def overlaid_histories(histories: Mapping[str, pd.DataFrame], channels: Sequence
     return figure
 
 
-def lift_off_rows(records: Mapping[str, dict | None], variants: Sequence[str]) -> tuple[list[str], list[dict]]:
-    """Tire names and, per variant, each tire's time off the road [s] and number of lift-offs."""
-    complete = [records[v] for v in variants if records.get(v) and records[v]["status"] == "complete"]
-    tires = list(complete[0]["tire_lift_off"]) if complete else []
-    rows = []
-    for variant in variants:
-        record = records.get(variant)
-        if record and record["status"] == "complete":
-            rows.append({"variant": variant, "tires": [record["tire_lift_off"][t] for t in tires]})
-    return tires, rows
-
-
 def variants_sections(
     plan: StudyPlan, table: pd.DataFrame, records, histories: Callable[[str], pd.DataFrame], svg
 ) -> dict:
@@ -102,7 +90,6 @@ def variants_sections(
     reference = study.reference
     groups = {g.title: list(g.channels) for g in study.variants.groups}
     agreement = mean_absolute_differences(table, groups) if reference is not None else None
-    tires, lift_off = lift_off_rows(records, study.variants.cases)
     return {
         "labels": [c.label or c.name for c in channels],
         "units": [c.unit for c in channels],
@@ -110,8 +97,6 @@ def variants_sections(
         "agreement": agreement.to_dict("records") if agreement is not None else None,
         "agreement_groups": list(groups),
         "findings": check_variant_findings(table, study.variants.findings),
-        "tires": tires,
-        "lift_off": lift_off,
         "figure": svg(overlaid_histories({v: histories(v) for v in variants}, channels, plan.windows))
         if variants
         else None,
