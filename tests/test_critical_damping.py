@@ -11,7 +11,7 @@ import pytest
 from tests.conftest import ROOT, one_dof
 from tests.workflow import SNAKEMAKE
 from vdstudy.analysis.extremes import case_extremes
-from vdstudy.kinds.critical_damping.analysis import critical_damping_table, from_free_oscillation
+from vdstudy.kinds.critical_damping.analysis import critical_damping_table, disagreement, from_free_oscillation
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case
 
@@ -187,3 +187,34 @@ def test_bounce_and_pitch_of_a_symmetric_body_on_two_springs_match_the_modal_clo
     for mode, value in expected.items():
         for method in ("free_oscillation", "eigenvalues"):
             assert table.loc[(mode, method), "critical_total_damping_kNs_per_m"] == pytest.approx(value, rel=0.02)
+
+
+def test_a_run_shorter_than_the_mode_s_period_is_flagged_where_the_two_methods_disagree(tmp_path):
+    # 0.05 s of a 1-DOF oscillator whose damped period at scale 1 (ζ = 0.25) is 2π / (ω √(1 − ζ²)) = 0.324 s: no
+    # free decay reaches its overshoot, so free oscillation says "aperiodic at the smallest scale" (1 kN s/m)
+    # where the eigenvalues give 4 kN s/m
+    text = (
+        (ROOT / "tests/fixtures/one_dof_critical_damping.yaml").read_text().replace("duration: 1 s", "duration: 0.05 s")
+    )
+    (tmp_path / "study.yaml").write_text(text)
+    (tmp_path / "one_dof.yaml").write_text((ROOT / "tests/fixtures/one_dof.yaml").read_text())
+    plan = make_plan(tmp_path / "study.yaml")
+    extremes = pd.concat([case_extremes(*run_case(plan, case)) for case in plan.cases], ignore_index=True)
+    table = critical_damping_table(plan, extremes).set_index("method")
+    assert table.loc["free_oscillation", "critical_total_damping_kNs_per_m"] == pytest.approx(1.0)
+    assert table.loc["eigenvalues", "critical_total_damping_kNs_per_m"] == pytest.approx(4.0, rel=1e-6)
+    assert set(table["warning"]) == {
+        "free oscillation and eigenvalues differ by 75% (more than 10%); likely cause: the run (0.05 s) is shorter "
+        "than one period of the mode at the smallest scale (0.324 s), so a free decay cannot show its overshoot: "
+        "lengthen critical_damping.duration"
+    }
+
+
+def test_agreeing_methods_raise_no_warning_and_other_causes_are_named():
+    assert disagreement(4.1, 4.0, "", 0.3, 1.0) == ""  # 2.5 %
+    assert disagreement(np.nan, 4.0, "", 0.3, 1.0) == ""
+    assert disagreement(3.0, 4.0, "no aperiodic case; extend the sweep up", 0.3, 1.0).endswith(
+        "likely cause: the free-oscillation sweep does not bracket the critical value: no aperiodic case; extend "
+        "the sweep up"
+    )
+    assert "is not a single mode's" in disagreement(3.0, 4.0, "", 0.3, 1.0)

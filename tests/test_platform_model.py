@@ -56,7 +56,7 @@ def undamped_frequency(loading: str, coordinate: str) -> float:
 def critical_total_damping(loading: str, channel: str) -> float:
     """Total coefficient of all vertical dampers [N s/m] at which the body mode moving `channel` turns aperiodic."""
     vehicle = load_vehicle(PATH, loading)
-    scale, note = from_eigenvalues(vehicle, "all_dampers", vehicle.channel(channel), 0.5, 20.0)
+    scale, note, _ = from_eigenvalues(vehicle, "all_dampers", vehicle.channel(channel), 0.5, 20.0)
     assert not note, note
     return scale * total_damping(vehicle, "all_dampers")
 

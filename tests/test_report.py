@@ -189,7 +189,9 @@ def test_a_baseline_report_shows_tire_lift_off(tmp_path, study):
     results = _results(tmp_path, study)
     record_file = results / "cases/baseline.json"
     record = json.loads(record_file.read_text())
-    record_file.write_text(json.dumps(record | {"tire_lift_off": {"front_tire": {"time_off_s": 0.0123, "lift_offs": 2}}}))
+    record_file.write_text(
+        json.dumps(record | {"tire_lift_off": {"front_tire": {"time_off_s": 0.0123, "lift_offs": 2}}})
+    )
     render_report(study, results, tmp_path / "report.html")
     text = " ".join((tmp_path / "report.html").read_text().split())
     assert '<section id="lift-off"> <h2>Tire lift-off</h2>' in text

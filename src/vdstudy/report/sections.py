@@ -167,4 +167,3 @@ def lift_off(plan: StudyPlan, results: Results) -> dict | None:
     lifted = [row for row in rows if any(t["lift_offs"] for t in row["tires"])]
     shown = rows if len(rows) <= ALL_ROWS else lifted
     return {"tires": tires, "rows": shown, "complete": len(rows), "lifted": len(lifted)}
-

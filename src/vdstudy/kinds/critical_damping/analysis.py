@@ -40,8 +40,12 @@ COLUMNS = [
     "bracket_low_scale",
     "bracket_high_scale",
     "note",
+    "warning",
 ]
 PARTICIPATION = 0.2  # smallest share of a complex pair's motion in the mode's channel for it to be that mode
+# The two methods agree to 1 % on single modes and within 5 % on the container platform's coupled ones; a larger
+# relative difference is a warning in the report, with its likely cause (disagreement).
+AGREEMENT = 0.10
 
 
 def overshoot_ratio(rows: pd.DataFrame) -> tuple[float, str]:
@@ -124,15 +128,17 @@ def _similarity(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.abs(np.conj(a) @ b) ** 2 / ((np.conj(a) @ a).real * np.einsum("ij,ij->j", np.conj(b), b).real + 1e-300)
 
 
-def from_eigenvalues(vehicle: Vehicle, group: str, channel, low: float, high: float) -> tuple[float, str]:
-    """The scale at which the mode turns real: the complex pair that moves `channel` most at `low` is followed
-    (by mode-shape similarity) through increasing scales until it has no complex partner left, then bisected."""
+def from_eigenvalues(vehicle: Vehicle, group: str, channel, low: float, high: float) -> tuple[float, str, float]:
+    """(scale at which the mode turns real, note, the mode's damped period [s] at `low`, NaN if aperiodic there):
+    the complex pair that moves `channel` most at `low` is followed (by mode-shape similarity) through increasing
+    scales until it has no complex partner left, then bisected."""
     model = LinearizedDamping(vehicle, group, channel)
     values, vectors = model.modes(low)
     share = model.participation(vectors) if values.size else np.zeros(0)
     if not values.size or share.max() < PARTICIPATION:
-        return low, "aperiodic at the lower end of the search"
+        return low, "aperiodic at the lower end of the search", np.nan
     shape = vectors[:, int(np.argmax(share))]
+    period = float(2 * np.pi / values[int(np.argmax(share))].imag)
 
     def follow(scale, previous):
         """The followed mode's shape at `scale`, or None once it is no longer oscillatory."""
@@ -149,13 +155,34 @@ def from_eigenvalues(vehicle: Vehicle, group: str, channel, low: float, high: fl
             break
         scale, shape = scale * 1.05, following
     else:
-        return np.nan, "still oscillatory at 256 × the sweep's largest scale"
+        return np.nan, "still oscillatory at 256 × the sweep's largest scale", period
     lower, upper = scale, scale * 1.05
     for _ in range(30):
         middle = (lower + upper) / 2
         following = follow(middle, shape)
         lower, upper, shape = (middle, upper, following) if following is not None else (lower, middle, shape)
-    return upper, ""
+    return upper, "", period
+
+
+def disagreement(free: float, eigen: float, free_note: str, period: float, duration: float) -> str:
+    """A warning if the two methods' critical scales differ by more than AGREEMENT (relative to the eigenvalue
+    result), with the likely cause; empty if they agree or either is missing."""
+    if not (np.isfinite(free) and np.isfinite(eigen)) or abs(free - eigen) <= AGREEMENT * eigen:
+        return ""
+    words = f"free oscillation and eigenvalues differ by {abs(free - eigen) / eigen:.0%} (more than {AGREEMENT:.0%})"
+    if np.isfinite(period) and duration < period:
+        cause = (
+            f"the run ({duration:g} s) is shorter than one period of the mode at the smallest scale "
+            f"({period:.3g} s), so a free decay cannot show its overshoot: lengthen critical_damping.duration"
+        )
+    elif "extend the sweep" in free_note:
+        cause = "the free-oscillation sweep does not bracket the critical value: " + free_note
+    else:
+        cause = (
+            "the channel's free decay is not a single mode's (another mode moves it too, or a non-linear element "
+            "acts), while the eigenvalues are those of the linearized model"
+        )
+    return f"{words}; likely cause: {cause}"
 
 
 def critical_damping_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
@@ -181,18 +208,20 @@ def critical_damping_table(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFr
                 notes += [note] if note else []
             complete = [(s, r) for s, r in zip(settings.scales, ratios, strict=True) if np.isfinite(r)]
             results = []
+            free, free_note = np.nan, ""
             if complete:
-                scale, low, high, note = from_free_oscillation(
+                free, low, high, free_note = from_free_oscillation(
                     *zip(*complete, strict=True), settings.overshoot_tolerance
                 )
-                results.append(("free_oscillation", scale, low, high, "; ".join(filter(None, [note, *notes]))))
+                results.append(("free_oscillation", free, low, high, "; ".join(filter(None, [free_note, *notes]))))
             try:
-                eigen, note = from_eigenvalues(
+                eigen, note, period = from_eigenvalues(
                     vehicle, settings.damping_group, channel, settings.scales[0], settings.scales[-1]
                 )
             except StaticEquilibriumError as exc:  # no rest position to linearize at: a result, stated
-                eigen, note = np.nan, f"not linearized: {exc}"
+                eigen, note, period = np.nan, f"not linearized: {exc}", np.nan
             results.append(("eigenvalues", eigen, np.nan, np.nan, note))
+            warning = disagreement(free, eigen, free_note, period, settings.duration)
             for method, scale, low, high, note in results:
                 critical = scale * total / 1e3
                 rows.append(
@@ -207,6 +236,7 @@ def critical_damping_table(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFr
                         "bracket_low_scale": low,
                         "bracket_high_scale": high,
                         "note": note,
+                        "warning": warning,
                     }
                 )
     return pd.DataFrame(rows, columns=COLUMNS)

@@ -15,11 +15,13 @@ from vdstudy.scaling import total_damping
 
 
 def table2_rows(table: pd.DataFrame, reference: pd.DataFrame | None) -> list[dict]:
-    """Per loading and mode: both methods' critical total damping [kN s/m], the recommended range, the paper's."""
+    """Per loading and mode: both methods' critical total damping [kN s/m], the recommended range, the paper's,
+    and the warning if the methods disagree."""
     rows = []
     for (loading, mode), part in table.groupby(["loading", "mode"], sort=False):
         methods = part.set_index("method")
-        row = {"loading": loading, "mode": mode, "methods": methods.to_dict("index"), "paper": None}
+        warning = next((w for w in part["warning"].fillna("") if w), "")  # the same on both methods' rows
+        row = {"loading": loading, "mode": mode, "methods": methods.to_dict("index"), "paper": None, "warning": warning}
         if reference is not None:
             match = reference[(reference["loading"] == loading) & (reference["mode"] == mode)]
             row["paper"] = match.iloc[0].to_dict() if len(match) else None
