@@ -725,3 +725,57 @@ def test_a_dynamic_coefficient_of_a_deflection(tmp_path):
 def test_metric_names_are_unique_and_not_an_extreme(tmp_path):
     metric = {"name": "min", "kind": "dynamic_coefficient", "channels": ["tire_force"]}
     _study_error(tmp_path, _study(metrics=[metric]), "metrics: names must be unique and not 'min' or 'max'")
+
+
+# --- reference tables and obstacles that match nothing -----------------------------------------------------------
+
+
+def test_a_reference_row_for_an_obstacle_the_track_does_not_have(tmp_path):
+    reference = "obstacle,value,suspension_deflection\n1,min,-20\n1,max,8\n3,min,-18\n"
+    _table(tmp_path, "reference.csv", reference)
+    study = STUDY | {"channels": ["suspension_deflection"], "reference": {"file": "data/reference.csv"}}
+    _study_error(tmp_path, study, "data row 3: obstacle '3' matches no obstacle of the study's track (it has 2: 1 … 2)")
+
+
+def test_a_reference_column_that_is_not_monitored(tmp_path):
+    _table(tmp_path, "reference.csv", "obstacle,value,tire_force\n1,min,2\n")
+    study = STUDY | {"channels": ["suspension_deflection"], "reference": {"file": "data/reference.csv"}}
+    _study_error(tmp_path, study, "column 'tire_force' is not a monitored channel of the study")
+
+
+def test_an_obstacle_no_wheel_meets(tmp_path):
+    obstacles = [{"position": "2 m", "side": "both"}, {"position": "6 m", "side": "left"}]
+    study = STUDY | {"excitation": {"kind": "obstacle_track", "obstacles": obstacles}}
+    _study_error(
+        tmp_path,
+        study,
+        "excitation.obstacles[1].side: no tire of vehicle 'quarter_car' runs on the left wheel track (its tires run on "
+        "the right track; left: wheel centre at y > 0), so no wheel meets this obstacle",
+    )
+
+
+def test_a_sweep_reference_row_off_the_grid(tmp_path):
+    _table(tmp_path, "grid.csv", "c,36,72\n0.6,0.1,0.2\n0.9,0.1,0.2\n")
+    axes = [
+        {
+            "kind": "damping_rate",
+            "label": "c",
+            "group": "suspension_damping",
+            "unit": "kN s/m",
+            "values": ["0.6 kN s/m", "1.2 kN s/m"],
+        },
+        {"kind": "speed", "label": "speed", "unit": "km/h", "values": ["36 km/h", "72 km/h"]},
+    ]
+    study = {
+        "title": "sweep",
+        "kind": "sweep",
+        "vehicle": "vehicle.yaml",
+        "excitation": {"kind": "random_track", "psd": "fra", "profile_class": 6, "seed": 1, "length": "50 m"},
+        "channels": ["tire_force"],
+        "reference": {"file": "data/grid.csv"},
+        "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"]}],
+        "sweep": {"axes": axes},
+    }
+    _study_error(tmp_path, study, "row '0.9' is not a value of sweep axis 'c' (0.6, 1.2 kN s/m)")
+    _table(tmp_path, "grid.csv", "c,36,50\n0.6,0.1,0.2\n")
+    _study_error(tmp_path, study, "column '50' is not a value of sweep axis 'speed' (36, 72 km/h)")

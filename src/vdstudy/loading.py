@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from vdstudy.excitations import excitation_module
 from vdstudy.metrics import check_metrics
 from vdstudy.registry import study_kind, study_model
 from vdstudy.schema.checks import check_offsets, with_variants
@@ -82,6 +83,9 @@ def load_study(path: str | Path) -> LoadedStudy:
         raise InputError(f"{path}: reference.file: {str(loaded.reference_path)!r} does not exist")
     if study.excitation is not None and study.excitation.kind == "initial_offset":
         check_offsets(path, loaded, study.excitation.offsets, "excitation.offsets")
+    check_excitation = getattr(excitation_module(study.excitation), "check", None)
+    if check_excitation is not None:
+        check_excitation(study.excitation, path, loaded)
     check_metrics(path, loaded)
     kind = study_kind(study.kind)
     if study.variant is not None:

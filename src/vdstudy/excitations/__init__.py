@@ -3,7 +3,8 @@
 Each module has `timing(excitation, speed [m/s], vehicle)` → (duration [s], windows), `describe(excitation)` →
 a sentence for the report, WINDOWS (how its windows are defined, in words) and ROAD: 'module:function'
 building the road model under the contact points from the excitation (imported by simulate jobs only), or None
-for a level road. Road vocabulary: a track has two wheel tracks or rails, LEFT and RIGHT (tracks.py).
+for a level road; optionally `check(excitation, path, loaded study)`, the checks across the study and its
+vehicle (InputError). Road vocabulary: a track has two wheel tracks or rails, LEFT and RIGHT (tracks.py).
 """
 
 from __future__ import annotations

@@ -10,8 +10,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from vdstudy.cases import Window
-from vdstudy.excitations.tracks import LEFT, RIGHT, shifted
+from vdstudy.excitations.tracks import LEFT, RIGHT, shifted, track_of
 from vdstudy.schema.elements import TireContact
+from vdstudy.schema.errors import InputError
 from vdstudy.schema.study import ObstacleTrack
 from vdstudy.schema.vehicle import Vehicle
 
@@ -81,6 +82,23 @@ def timing(track: ObstacleTrack, speed: float, vehicle: Vehicle) -> tuple[float,
         for k, (t0, t1) in enumerate(zip(starts, starts[1:] + [duration], strict=True))
     )
     return duration, windows
+
+
+def check(track: ObstacleTrack, path, loaded) -> None:
+    """Every obstacle is on a wheel track some tire of the vehicle runs on; else its window would be a result of
+    nothing (InputError naming the obstacle)."""
+    tires = [e for e in loaded.vehicle.force_elements if isinstance(e, TireContact)]
+    tracks = {track_of(e.wheel_center[1]) for e in tires}
+    names = {LEFT: "left", RIGHT: "right"}
+    for k, obstacle in enumerate(track.obstacles):
+        needed = {LEFT, RIGHT} if obstacle.side == "both" else {LEFT if obstacle.side == "left" else RIGHT}
+        if not needed & tracks:
+            on = ", ".join(sorted(names[s] for s in tracks)) or "no"
+            raise InputError(
+                f"{path}: excitation.obstacles[{k}].side: no tire of vehicle {loaded.vehicle.name!r} runs on the "
+                f"{obstacle.side} wheel track (its tires run on the {on} track; left: wheel centre at y > 0), so no "
+                "wheel meets this obstacle"
+            )
 
 
 def describe(track: ObstacleTrack) -> str:

@@ -14,6 +14,12 @@ LEFT, RIGHT = 0, 1
 TRACK_SHIFT = 1.0e6  # [m] the right track's coordinates are shifted by this much, so one sorted array holds both
 
 
+def track_of(y: float) -> int:
+    """The wheel track (LEFT or RIGHT) of a contact point at lateral position y [m]: left for y > 0, else right
+    (a single wheel on the centre line runs on the right track)."""
+    return LEFT if y > 0 else RIGHT
+
+
 def shifted(side: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Lookup coordinate of road coordinate x [m] on track `side` (LEFT or RIGHT)."""
     return x + side * TRACK_SHIFT

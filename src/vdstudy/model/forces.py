@@ -22,7 +22,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vdstudy.characteristics import LawBank
 from vdstudy.excitations.obstacle_track import TrackRoad
-from vdstudy.excitations.tracks import LEFT, RIGHT, TRACK_SHIFT, shifted
+from vdstudy.excitations.tracks import TRACK_SHIFT, shifted, track_of
 from vdstudy.schema.elements import AppliedLoad, BushingInSeriesWithDamper, TireContact
 from vdstudy.schema.vehicle import Vehicle
 
@@ -67,7 +67,7 @@ class ElementForces:
         self.speed = speed
         centers = [vehicle.force_elements[i].wheel_center for i in tires]
         x_front = max((c[0] for c in centers), default=0.0)
-        sides = np.array([LEFT if c[1] > 0 else RIGHT for c in centers], dtype=int)
+        sides = np.array([track_of(c[1]) for c in centers], dtype=int)
         self._tire_lookup_x = shifted(sides, np.array([c[0] - x_front for c in centers]))
         # times at which some tire is on an obstacle; a random profile is everywhere
         if isinstance(road, TrackRoad):

@@ -1,10 +1,12 @@
-"""Cross-file checks the kinds share: variants a study runs, parameter groups, monitored channels, offsets.
+"""Cross-file checks the kinds share: variants a study runs, parameter groups, monitored channels, offsets, a
+reference table of extremes.
 
 Each raises InputError as `<study file>: <key path>: <what is wrong>`; `loaded` is a vdstudy.loading.LoadedStudy.
 """
 
 from __future__ import annotations
 
+import csv
 from dataclasses import replace
 from pathlib import Path
 
@@ -101,3 +103,33 @@ def check_offsets(path: Path, loaded, offsets, key_prefix: str) -> None:
             _offset_si(joint, item)
         except UnitError as exc:
             raise InputError(f"{path}: {key}.offset: {exc}") from None
+
+
+def check_extremes_reference(path: Path, loaded):
+    """A reference table of extremes (`obstacle,value,<channel>,…`, '#' comments): every row names an obstacle of
+    the study's obstacle track (1 … n) and `min` or `max`, every further column a monitored channel, so that no
+    reference value is dropped without a word. Returns `loaded` (a kind's check)."""
+    reference = loaded.reference_path
+    if reference is None:
+        return loaded
+    rows = [row for row in csv.reader(reference.read_text().splitlines()) if row and not row[0].startswith("#")]
+    where = f"{path}: reference.file: {reference},"
+    if not rows or rows[0][:2] != ["obstacle", "value"]:
+        raise InputError(f"{where} the header must start with 'obstacle,value', then monitored channels")
+    header = rows[0]
+    for column in header[2:]:
+        if column not in loaded.channels:
+            raise InputError(f"{where} column {column!r} is not a monitored channel of the study ({loaded.channels})")
+    excitation = loaded.study.excitation
+    obstacles = len(excitation.obstacles) if excitation is not None and excitation.kind == "obstacle_track" else 0
+    for number, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            raise InputError(f"{where} data row {number - 1}: {len(row)} values for {len(header)} columns")
+        if row[0].strip() not in {str(k) for k in range(1, obstacles + 1)}:
+            raise InputError(
+                f"{where} data row {number - 1}: obstacle {row[0]!r} matches no obstacle of the study's track "
+                f"(it has {obstacles}: 1 … {obstacles})"
+            )
+        if row[1].strip() not in ("min", "max"):
+            raise InputError(f"{where} data row {number - 1}: value {row[1]!r} must be 'min' or 'max'")
+    return loaded

@@ -6,6 +6,7 @@ critical_damping.csv by free oscillation and by eigenvalues (kinds/critical_damp
 
 from __future__ import annotations
 
+import csv
 from dataclasses import replace
 from pathlib import Path
 
@@ -64,7 +65,26 @@ def check(path: Path, loaded):
         check_offsets(path, loaded, mode.offsets, f"critical_damping.modes[{k}].offsets")
         if mode.channel not in loaded.channels:
             raise InputError(f"{path}: critical_damping.modes[{k}].channel: {mode.channel!r} is not monitored")
+    if loaded.reference_path is not None:
+        check_reference_rows(path, loaded)
     return loaded
+
+
+def check_reference_rows(path: Path, loaded) -> None:
+    """Every row of the reference table (`loading,mode,…`) names a loading and a mode of the study."""
+    settings = loaded.study.critical_damping
+    where = f"{path}: reference.file: {loaded.reference_path},"
+    lines = [line for line in loaded.reference_path.read_text().splitlines() if line and not line.startswith("#")]
+    rows = list(csv.DictReader(lines))
+    if rows and not {"loading", "mode"} <= set(rows[0]):
+        raise InputError(f"{where} the header must have columns 'loading' and 'mode'")
+    modes = [mode.name for mode in settings.modes]
+    for number, row in enumerate(rows, start=1):
+        if row["loading"] not in settings.loadings or row["mode"] not in modes:
+            raise InputError(
+                f"{where} data row {number}: loading {row['loading']!r}, mode {row['mode']!r} is not one the study "
+                f"runs (loadings {list(settings.loadings)}, modes {modes})"
+            )
 
 
 KIND = StudyKind(

@@ -12,7 +12,12 @@ from pathlib import Path
 from vdstudy.cases import Case
 from vdstudy.kinds.sensitivity.settings import Sensitivity
 from vdstudy.registry import StudyKind
-from vdstudy.schema.checks import check_channel_groups, check_monitored, check_parameter_groups
+from vdstudy.schema.checks import (
+    check_channel_groups,
+    check_extremes_reference,
+    check_monitored,
+    check_parameter_groups,
+)
 from vdstudy.schema.errors import InputError
 from vdstudy.schema.vehicle import channel_dimension
 
@@ -66,7 +71,7 @@ def check(path: Path, loaded):
                 f"{path}: sensitivity.near_zero: is a length, but channel {name!r} is not a length; monitor only "
                 "deflections and displacements in a sensitivity study"
             )
-    return loaded
+    return check_extremes_reference(path, loaded)
 
 
 KIND = StudyKind(

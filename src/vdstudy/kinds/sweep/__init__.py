@@ -6,6 +6,7 @@ grid point, with the rational range of the first axis (kinds/sweep/analysis.py).
 
 from __future__ import annotations
 
+import csv
 import itertools
 from dataclasses import replace
 from pathlib import Path
@@ -67,7 +68,33 @@ def check(path: Path, loaded):
             raise InputError(f"{path}: {key}: {exc}") from None
     if settings.rational is not None and settings.rational not in {m.name for m in loaded.study.metrics}:
         raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the study's metrics")
+    check_reference_grid(path, loaded)
     return loaded
+
+
+def check_reference_grid(path: Path, loaded) -> None:
+    """A reference grid (rows the first axis' values, columns the second's, in the axes' units) has only values
+    on the study's grid, so every reference cell is compared with one of ours."""
+    if loaded.reference_path is None:
+        return
+    rows = [r for r in csv.reader(loaded.reference_path.read_text().splitlines()) if r and not r[0].startswith("#")]
+    axes = loaded.study.sweep.axes
+    where = f"{path}: reference.file: {loaded.reference_path},"
+    labels = [("row", [row[0] for row in rows[1:]])] + (
+        [("column", rows[0][1:] if rows else [])] if len(axes) > 1 else []
+    )
+    for (what, values), axis in zip(labels, axes, strict=False):
+        known = [shown for _, shown, _ in axis_values(axis, loaded)]
+        for value in values:
+            try:
+                on_grid = any(abs(float(value) - v) <= 1e-9 * max(1.0, abs(v)) for v in known)
+            except ValueError:
+                on_grid = False
+            if not on_grid:
+                raise InputError(
+                    f"{where} {what} {value!r} is not a value of sweep axis {axis.label!r} "
+                    f"({', '.join(f'{v:g}' for v in known)} {axis.unit})"
+                )
 
 
 KIND = StudyKind(

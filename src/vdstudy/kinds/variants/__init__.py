@@ -11,7 +11,7 @@ from pathlib import Path
 from vdstudy.cases import Case
 from vdstudy.kinds.variants.settings import Variants
 from vdstudy.registry import StudyKind
-from vdstudy.schema.checks import check_channel_groups, check_monitored, with_variants
+from vdstudy.schema.checks import check_channel_groups, check_extremes_reference, check_monitored, with_variants
 from vdstudy.schema.errors import InputError
 
 
@@ -37,7 +37,7 @@ def check(path: Path, loaded):
         if finding.metric == "mean_absolute_difference" and loaded.study.reference is None:
             raise InputError(f"{path}: variants.findings[{k}].metric: mean_absolute_difference needs a reference table")
     check_channel_groups(path, "variants", settings.groups, loaded)
-    return loaded
+    return check_extremes_reference(path, loaded)
 
 
 KIND = StudyKind(
