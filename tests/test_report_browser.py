@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 
 import pytest
@@ -25,15 +26,17 @@ FLAGS = (
     "--disable-sync",
 )
 
-pytestmark = pytest.mark.skipif(
-    not (CHROMIUM and CHROMEDRIVER),
-    reason="needs Chromium and its driver (Debian: apt-get install chromium chromium-driver; .ci/run installs them)",
-)
+MISSING = "needs Chromium and its driver (Debian: apt-get install chromium chromium-driver; .ci/run installs them)"
 
 
 @pytest.fixture
 def browser(tmp_path):
-    """Headless Chromium driven through chromedriver (both given by path: Selenium fetches nothing)."""
+    """Headless Chromium driven through chromedriver (both given by path: Selenium fetches nothing). Skipped
+    without them, except where VDSTUDY_REQUIRE_BROWSER=1 (CI): there a missing browser fails the test."""
+    if not (CHROMIUM and CHROMEDRIVER):
+        if os.environ.get("VDSTUDY_REQUIRE_BROWSER") == "1":
+            pytest.fail(f"a browser is required here (VDSTUDY_REQUIRE_BROWSER=1): {MISSING}")
+        pytest.skip(MISSING)
     options = webdriver.ChromeOptions()
     options.binary_location = CHROMIUM
     for flag in (*FLAGS, f"--user-data-dir={tmp_path / 'chromium-profile'}"):
