@@ -1,8 +1,9 @@
 # The bench test of the 2017 paper (Igembayev et al. 2017, Table 1): the angular stiffness in plan of the
 # 18-9945 bogie, identified in three stages. Stage 1: the bogie without leashes and ties (its wedge and spring-set
 # yaw resistance); stage 2: with the longitudinal leashes; stage 3: with leashes and diagonal ties. Each stage
-# fits one stiffness factor to the measured K_phi = M / phi under the stage's bench moment M; the measured
-# side-frame displacement X and rotation phi are held out.
+# fits one stiffness factor to the measured K_phi = M / phi under the stage's bench moment M. The measured
+# rotation phi and side-frame displacement X are compared, not fitted, but they are not held out: phi = M / K_phi
+# and X ≈ 2B·phi follow from the fitted K_phi, so they check the table's consistency, not the model.
 name: bogie_angular_stiffness_identification
 title: Bogie 18-9945 in plan — link stiffnesses identified stage by stage from the bench test
 description: >
@@ -37,7 +38,9 @@ identification:
           - {column: X_mm, label: X, unit: mm, channel: side_frame_shift, extreme: max}
           - {column: phi_rad, label: φ, unit: rad, channel: bolster_yaw, extreme: max}
         fit: {columns: [K_phi_kNm_per_rad]}
-        validate: {columns: [X_mm, phi_rad]}
+        validate:
+          columns: [X_mm, phi_rad]
+          derived: "φ = M / K_φ and X ≈ 2B·φ follow from the fitted K_φ"
     - name: "2"
       variant: stage2
       parameters: [{name: leashes, group: leashes, initial: 1.0, lower: 0.05, upper: 20.0}]

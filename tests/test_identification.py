@@ -230,13 +230,15 @@ def test_a_stage_variant_that_removes_an_identified_group_is_an_error(tmp_path):
 
 
 def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
-    """The 2017 paper's Table 1: K_phi fitted per stage, the held-out X and phi within 3 % of the bench test."""
+    """The 2017 paper's Table 1: K_phi fitted per stage; X and phi, which follow from K_phi (set `derived`, never
+    called held out), within 3 % of the bench test."""
     identify(ROOT / "studies/bogie_angular_stiffness_identification.yaml", tmp_path, workers=1)
     targets = pd.read_csv(tmp_path / "identification_targets.csv")
     discrepancy = (targets["identified"] / targets["measured"] - 1).abs()
     assert len(targets) == 9 and (discrepancy <= 0.03).all(), targets
     fitted = targets[targets["set"] == "fit"]
     assert (fitted["target"] == "K_phi_kNm_per_rad").all() and (discrepancy[fitted.index] < 1e-4).all()
+    assert set(targets.loc[targets["set"] != "fit", "set"]) == {"derived"}
     parameters = pd.read_csv(tmp_path / "identification.csv")
     assert list(parameters["parameter"]) == ["wedges", "leashes", "ties"]
     assert parameters["identified"].between(0.5, 2.0).all()  # the first estimates were within a factor 2
@@ -244,6 +246,7 @@ def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
     html = (tmp_path / "report.html").read_text()
     assert "Table 1. Measured values and the identified model per stage" in html
     assert html.count("discrepancy [%]") == 3 and html.count("<td>+0.00</td>") == 3  # K_phi of each stage
+    assert "(held out)" not in html and "(derived)" in html and "check the table's" in " ".join(html.split())
     for k_t in parameters["identified"].iloc[2:] * 3000.0:  # the file's first estimate of the tie stiffness
         assert f"{k_t:.4g} kN/m (from 3000)" in html
 

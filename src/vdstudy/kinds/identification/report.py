@@ -153,6 +153,7 @@ def staged_table(plan: StudyPlan, targets: pd.DataFrame) -> dict | None:
         "load_columns": list(dict.fromkeys(load.column for load in loads.values())),
         "rows": rows,
         "sets": {c: targets.loc[targets["column"] == c, "set"].iloc[0] for c in columns},
+        "derived": next((s.targets.validate_on.derived for s in stages if s.targets.validate_on), None),
     }
 
 
@@ -195,9 +196,10 @@ def targets_figure(targets: pd.DataFrame, stage: str) -> Figure:
             ax.plot(x, 100 * (ordered[column] / ordered["measured"] - 1), "o", label=column, **style)
         ax.axhline(0.0, color="black", linewidth=0.8, label="measured")
         ax.set_ylabel("model / measured − 1 [%]")
-    held_out = int((ordered["set"] == "fit").sum())
-    if held_out < len(ordered):
-        ax.axvspan(held_out - 0.5, len(ordered) - 0.5, color="0.92", label="held out")
+    fitted = int((ordered["set"] == "fit").sum())
+    if fitted < len(ordered):
+        label = "held out" if (ordered["set"] == "validate").any() else "derived from the fitted"
+        ax.axvspan(fitted - 0.5, len(ordered) - 0.5, color="0.92", label=label)
     ax.set_xticks(x, ordered["target"].str.replace("obstacle_", "obstacle ").str.replace(".", " "), rotation=90)
     ax.tick_params(axis="x", labelsize="x-small")
     ax.set_title(f"stage {stage}", loc="left", fontsize="medium")

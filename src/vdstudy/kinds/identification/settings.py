@@ -63,6 +63,11 @@ class TargetSelection(Strict):
     channels: tuple[str, ...] = ()
     extremes: tuple[Literal["min", "max"], ...] = ()
     columns: tuple[str, ...] = ()
+    derived: str | None = Field(
+        default=None,
+        description="for `validate`: how these targets follow from the fitted ones (e.g. 'φ = M / K_φ'); they are "
+        "then compared as set `derived`, a check of the data's consistency, not as held out",
+    )
 
 
 class Targets(Strict):
@@ -83,7 +88,10 @@ class Targets(Strict):
     )
     fit: TargetSelection = Field(default=TargetSelection(), description="the targets fitted (default: all)")
     validate_on: TargetSelection | None = Field(
-        default=None, alias="validate", description="held-out targets, only compared (default: none)"
+        default=None,
+        alias="validate",
+        description="held-out targets, only compared (default: none); with `derived`, targets that follow from the "
+        "fitted ones",
     )
 
     @model_validator(mode="after")

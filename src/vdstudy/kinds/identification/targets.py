@@ -40,7 +40,8 @@ def read_targets(study_path: Path, key: str, stage: Stage, vehicle: Vehicle, win
     if (fit & validate).any():
         both = list(frame.loc[fit & validate, "target"])
         raise InputError(f"{where}: targets {both} are selected both to fit and to validate")
-    frame.insert(1, "set", np.where(fit, "fit", np.where(validate, "validate", "")))
+    compared = "derived" if targets.validate_on is not None and targets.validate_on.derived else "validate"
+    frame.insert(1, "set", np.where(fit, "fit", np.where(validate, compared, "")))
     return frame[frame["set"] != ""].reset_index(drop=True)
 
 
