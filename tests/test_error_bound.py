@@ -10,6 +10,7 @@ import pytest
 
 from tests.conftest import ROOT
 from vdstudy.analysis.extremes import case_extremes
+from vdstudy.metrics.table import case_metrics
 from vdstudy.plan import make_plan
 from vdstudy.report.tables import CHECK_ERROR_RATIO, accuracy_checks
 from vdstudy.simulate import run_case
@@ -22,8 +23,18 @@ CONVERGED = {"accuracy": 1e-9, "output_step": 1e-5}
 
 
 def _extremes(plan, case) -> pd.DataFrame:
+    return _results(plan, case)[0]
+
+
+def _results(plan, case) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(extremes, metrics) of one case."""
     histories, record = run_case(plan, case)
-    return case_extremes(histories, record)
+    extremes = case_extremes(histories, record)
+    return extremes, case_metrics(histories, record, plan.loaded.study.metrics, extremes)
+
+
+def _kdv(metrics: pd.DataFrame) -> pd.Series:
+    return metrics[metrics["metric"] == "kdv"].set_index("window")["value"]
 
 
 @pytest.mark.parametrize("speed", ["10 km/h", "43 km/h"])
@@ -34,8 +45,10 @@ def test_the_stated_bound_holds_against_the_converged_answer_and_the_old_stateme
     plan = make_plan(tmp_path / "study.yaml")
     main, tight = plan.case("baseline"), plan.case("baseline-tight")
     assert (tight.accuracy, tight.output_step) == pytest.approx((main.accuracy / 10, main.output_step / 10))
-    extremes = pd.concat([_extremes(plan, main), _extremes(plan, tight)], ignore_index=True)
-    converged = _extremes(plan, replace(main, **CONVERGED)).set_index(["channel", "window"])
+    (main_extremes, main_metrics), (tight_extremes, tight_metrics) = _results(plan, main), _results(plan, tight)
+    extremes = pd.concat([main_extremes, tight_extremes], ignore_index=True)
+    converged_extremes, converged_metrics = _results(plan, replace(main, **CONVERGED))
+    converged = converged_extremes.set_index(["channel", "window"])
     ours = extremes[extremes["case"] == "baseline"].set_index(["channel", "window"])
     checked = extremes[extremes["case"] == "baseline-tight"].set_index(["channel", "window"])
     error = (ours[["min", "max"]] - converged[["min", "max"]]).abs()
@@ -43,8 +56,13 @@ def test_the_stated_bound_holds_against_the_converged_answer_and_the_old_stateme
     assert (error <= bound + 1e-9).all().all(), pd.concat({"error": error, "bound": bound}, axis=1)
     # the report states, per unit, the largest of these bounds
     labels = {name: name for name in plan.loaded.channels}
-    (check,) = accuracy_checks(plan, extremes, labels)
-    stated = {change.unit: change.size for change in check.largest_changes}
+    (check,) = accuracy_checks(plan, extremes, labels, pd.concat([main_metrics, tight_metrics], ignore_index=True))
+    *per_unit, kdv = check.largest_changes
+    stated = {change.unit: change.size for change in per_unit}
+    # the coefficient of vertical dynamics of the tire force, per window: its bound holds too
+    assert kdv.cell.startswith("kdv, obstacle_")
+    kdv_error = (_kdv(main_metrics) - _kdv(converged_metrics)).abs().max()
+    assert kdv_error <= kdv.size and kdv.size < 1e-3
     units = ours["unit"]
     for unit in stated:
         assert stated[unit] == pytest.approx(bound[units == unit].to_numpy().max(), rel=1e-12)

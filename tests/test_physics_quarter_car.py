@@ -77,7 +77,7 @@ def test_undamped_natural_frequencies_match_the_two_dof_eigenvalues(write_yaml):
         [(b - np.sqrt(b**2 - 4 * KS * KT / (MS * MU))) / 2, (b + np.sqrt(b**2 - 4 * KS * KT / (MS * MU))) / 2]
     )
     assert expected == pytest.approx(closed / (2 * np.pi), rel=1e-12)
-    assert frequencies == pytest.approx(expected, rel=5e-3)
+    assert frequencies == pytest.approx(expected, rel=1e-9)  # the linearization is exact here: 4e-12 measured
     assert np.all(np.abs(zeta) < 1e-6)
 
 
@@ -93,7 +93,8 @@ def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution
         * np.exp(-zeta * omega_n * times)
         * (np.cos(omega_d * times) + zeta * omega_n / omega_d * np.sin(omega_d * times))
     )
-    assert np.max(np.abs(states[0] - analytic)) <= 0.005 * x0
+    # accuracy 1e-6 reaches 2.5e-5 × x0 (measured); a 1 % error in k or c shifts the decay by about 1e-3 × x0
+    assert np.max(np.abs(states[0] - analytic)) <= 2e-4 * x0
 
 
 def _independent_quarter_car(speed, duration, start):
@@ -148,6 +149,8 @@ def test_quarter_car_over_one_obstacle_matches_an_independent_scipy_integration(
     histories, _ = run_case(plan, plan.cases[0])
     t, deflection = _independent_quarter_car(plan.loaded.study.speed, plan.duration, 1.0)
     ours = histories["suspension_deflection"].to_numpy() / 1e3
-    assert ours.min() == pytest.approx(deflection.min(), rel=0.01)
-    assert ours.max() == pytest.approx(deflection.max(), rel=0.01)
-    assert np.max(np.abs(ours - deflection)) < 0.01 * np.max(np.abs(deflection))
+    # accuracy 1e-6 against Radau at rtol 1e-9: 3e-6 of the peak measured (10 and 43 km/h); allowed 1e-4, 30×
+    # that, so a 1 % error of any force law, a sign flip of a road or rate term or a tensile tire fails here
+    assert ours.min() == pytest.approx(deflection.min(), rel=1e-4)
+    assert ours.max() == pytest.approx(deflection.max(), rel=1e-4)
+    assert np.max(np.abs(ours - deflection)) < 1e-4 * np.max(np.abs(deflection))

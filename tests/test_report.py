@@ -56,7 +56,7 @@ def study(write_yaml, tmp_path):
                 "obstacles": [
                     {"position": "2 m", "side": "right"},
                     {"position": "10 m", "side": "both"},
-                    {"position": "18 m", "side": "left"},
+                    {"position": "18 m", "side": "both"},
                 ],
             },
             "channels": list(CHANNELS),
@@ -179,7 +179,7 @@ def test_the_accuracy_check_bounds_the_error_by_the_largest_change(tmp_path, stu
     text = " ".join(_render(tmp_path, study).split())
     # the largest change, 0.04 mm, divided by 1 − 0.1
     assert (
-        "Numerical error (integration and output sampling) of the extremes of case <code>baseline</code>: "
+        "Numerical error (integration and output sampling) of the extremes and metrics of case <code>baseline</code>: "
         "<strong>≤ 0.044 mm</strong> (largest: suspension, 2nd obst., min)."
     ) in text
     assert "its rerun at accuracy 1e-05, output every 0.1 ms (case <code>baseline-tight</code>)" in text

@@ -117,7 +117,7 @@ def baseline_sections(plan: StudyPlan, results: Results) -> dict:
         "table": None,
         "agreement": None,
         "figure": None,
-        "accuracy_checks": accuracy_checks(plan, results.extremes, labels),
+        "accuracy_checks": accuracy_checks(plan, results.extremes, labels, results.metrics),
     }
     if not results.completed(plan.main_case):
         return sections
@@ -149,7 +149,7 @@ def common_sections(plan: StudyPlan, results: Results) -> dict:
     return {
         "reference": plan.loaded.study.reference,
         "main_case": plan.main_case,
-        "accuracy_checks": accuracy_checks(plan, results.extremes, labels),
+        "accuracy_checks": accuracy_checks(plan, results.extremes, labels, results.metrics),
     }
 
 

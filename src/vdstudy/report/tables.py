@@ -131,13 +131,16 @@ class AccuracyCheck:
     case: str
     check: str
     what: str  # e.g. "at accuracy 1e-05, output every 0.1 ms", "with exact kinematics"
-    largest_changes: list[LargestChange]  # one per channel unit; empty when either case has no extremes
+    largest_changes: list[LargestChange]  # one per channel unit (then per metric); empty without extremes
     error_ratio: float | None = None  # the accuracy check: its error's assumed largest share of the case's
 
 
-def accuracy_checks(plan: StudyPlan, extremes: pd.DataFrame, labels: Mapping[str, str]) -> list[AccuracyCheck]:
+def accuracy_checks(
+    plan: StudyPlan, extremes: pd.DataFrame, labels: Mapping[str, str], metrics: pd.DataFrame | None = None
+) -> list[AccuracyCheck]:
     """One AccuracyCheck per check case of the plan, comparing it with the case it reruns (the accuracy check:
-    the error bound of the case's extremes)."""
+    the error bound of the case's extremes, and of each of the study's `metrics` (metrics.csv) other than the
+    extremes)."""
     checks = []
     for check in plan.cases:
         if check.check_of is None:
@@ -159,8 +162,26 @@ def accuracy_checks(plan: StudyPlan, extremes: pd.DataFrame, labels: Mapping[str
             for unit, group in changes.groupby("unit", sort=True)
             for row in [group.loc[group["change"].idxmax()]]
         ]
+        if metrics is not None and largest:
+            largest += _metric_changes(metrics, case.name, check.name, factor)
         checks.append(AccuracyCheck(case.name, check.name, check.describe_check(), largest, ratio))
     return checks
+
+
+def _metric_changes(metrics: pd.DataFrame, case: str, check: str, factor: float) -> list[LargestChange]:
+    """Per metric of metrics.csv besides the extremes: its largest change between `case` and `check` × factor."""
+    own = metrics[~metrics["metric"].isin(EXTREMES)]
+    pair = own[own["case"] == case].merge(
+        own[own["case"] == check], on=["metric", "channel", "window", "unit"], suffixes=("", "_check")
+    )
+    pair = pair.assign(change=(pair["value"] - pair["value_check"]).abs())
+    return [
+        LargestChange(
+            float(row["change"]) * factor, "" if row["unit"] == "-" else row["unit"], f"{name}, {row['window']}"
+        )
+        for name, group in pair.groupby("metric", sort=False)
+        for row in [group.loc[group["change"].idxmax()]]
+    ]
 
 
 def _cell(row: pd.Series, labels: Mapping[str, str]) -> str:
