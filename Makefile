@@ -9,7 +9,7 @@ CORES ?= 2
 PDF_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-dejavu-core
 TEST_PACKAGES := $(PDF_PACKAGES) chromium chromium-driver
 
-.PHONY: run test bench lint schemas clean system-packages test-system-packages
+.PHONY: run test test-quick bench lint schemas clean system-packages test-system-packages
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(MAKE) --no-print-directory system-packages PACKAGES="$(PDF_PACKAGES)"
@@ -25,6 +25,10 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/pytest -q
+
+# The edit-test loop: every test not marked slow (pyproject.toml's markers).
+test-quick: $(STAMP)
+	$(BIN)/pytest -q -m "not slow"
 
 bench: $(STAMP)
 	$(BIN)/python bench/run.py --out bench/results.json

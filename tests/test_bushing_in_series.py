@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import yaml
 
 from tests.conftest import ROOT
@@ -97,6 +98,7 @@ def extremes(write_yaml, formulation: str, speed: str, bushing: dict = BUSHING):
     return case_extremes(histories, record).set_index("channel")[["min", "max"]], record
 
 
+@pytest.mark.slow
 def test_internal_state_matches_the_auxiliary_mass_formulation(write_yaml):
     # 43 km/h: the tire lifts off and the damper works far beyond its last tabulated point
     internal, record = extremes(write_yaml, "internal_state", "43 km/h")

@@ -40,6 +40,7 @@ def one_dof_study(write_yaml):
     )
 
 
+@pytest.mark.slow
 def test_critical_damping_of_a_one_dof_oscillator_is_two_sqrt_k_m(write_yaml):
     plan = make_plan(one_dof_study(write_yaml))
     assert len(plan.cases) == 2 * 7
@@ -61,6 +62,7 @@ def test_the_sweep_says_when_it_does_not_reach_an_aperiodic_case():
     assert "extend the sweep down" in note
 
 
+@pytest.mark.slow
 def test_the_workflow_reports_table_2(tmp_path):
     study = ROOT / "tests/fixtures/one_dof_critical_damping.yaml"
     command = [*SNAKEMAKE, "--cores", "2", "--config", f"studies={study}"]
@@ -75,6 +77,7 @@ def test_the_workflow_reports_table_2(tmp_path):
     assert (out / "report.pdf").stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_bounce_and_pitch_of_a_symmetric_body_on_two_springs_match_the_modal_closed_form(write_yaml):
     m, inertia, k, c, a = 1000.0, 800.0, 50e3, 1e3, 1.2  # kg, kg m², N/m and N s/m per side, m
     points = {side: [f"{x} m", "0 m", "0.5 m"] for side, x in (("front", a), ("rear", -a))}

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from tests.workflow import LOCAL, RESULTS, csv_results, snakemake, study_folder
+
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
 
 # What a record measures about its own run rather than about the vehicle: wall and CPU times, memory.
 MEASURED = {"simulation_wall_s", "case_wall_s", "case_cpu_s", "peak_memory_mb"}

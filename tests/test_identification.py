@@ -76,6 +76,7 @@ def run_identification(write_yaml, tmp_path, table: pd.DataFrame, workers: int =
     return pd.read_csv(tmp_path / "results/identification.csv").set_index("group")
 
 
+@pytest.mark.slow
 def test_recovers_known_parameters_without_noise(write_yaml, tmp_path, measured):
     result = run_identification(write_yaml, tmp_path, measured)
     for group, true in TRUTH.items():
@@ -90,6 +91,7 @@ def test_recovers_known_parameters_without_noise(write_yaml, tmp_path, measured)
     assert summary["degrees_of_freedom"] == 6 and summary["cost_identified"] < 1e-3 * summary["cost_initial"]
 
 
+@pytest.mark.slow
 def test_speculative_jacobians_change_the_rounds_not_the_result(write_yaml, tmp_path, measured):
     """With 3 workers for 2 factors every trial point is simulated with its Jacobian columns."""
     two = run_identification(write_yaml, tmp_path, measured, workers=2)
@@ -102,6 +104,7 @@ def test_speculative_jacobians_change_the_rounds_not_the_result(write_yaml, tmp_
     assert speculative["simulations"] >= plain["simulations"]  # the columns of rejected trial points are wasted
 
 
+@pytest.mark.slow
 def test_noisy_measurement_is_recovered_within_the_reported_confidence(write_yaml, tmp_path, measured):
     noisy = measured.copy()
     noise = np.random.default_rng(7).normal(0.0, 0.5, size=(len(noisy), len(CHANNELS)))  # 0.5 mm
@@ -115,6 +118,7 @@ def test_noisy_measurement_is_recovered_within_the_reported_confidence(write_yam
     assert np.allclose(correlation.loc[correlation["parameter"] == correlation["other"], "correlation"], 1.0)
 
 
+@pytest.mark.slow
 def test_validation_targets_are_compared_but_not_fitted(write_yaml, tmp_path, measured):
     skewed = measured.copy()
     skewed.loc[skewed["obstacle"] == 2, CHANNELS] += 20.0  # a 'measurement' the model cannot meet
@@ -190,6 +194,7 @@ def test_bad_identification_input_names_file_and_key(write_yaml, tmp_path, chang
     assert message in str(error.value)
 
 
+@pytest.mark.slow
 def test_identification_runs_in_the_workflow_and_replays_its_cached_simulations(write_yaml, tmp_path, measured):
     from tests.workflow import LOCAL, SNAKEMAKE
 
@@ -229,6 +234,7 @@ def test_a_stage_variant_that_removes_an_identified_group_is_an_error(tmp_path):
         make_plan(tmp_path / "bogie.yaml")
 
 
+@pytest.mark.slow
 def test_bogie_stages_meet_table_1_within_3_percent(tmp_path):
     """The 2017 paper's Table 1: K_phi fitted per stage; X and phi, which follow from K_phi (set `derived`, never
     called held out), within 3 % of the bench test."""
@@ -283,6 +289,7 @@ def test_a_failing_simulation_is_recorded_and_reported_not_dropped(write_yaml, t
     assert "1 failed" in (tmp_path / "results/index.html").read_text()
 
 
+@pytest.mark.slow
 def test_trolleybus_rebound_fit_improves_the_held_out_obstacle(tmp_path):
     """The 2005 paper's next step: softer rebound fitted on obstacles 1-2 also agrees better on obstacle 3, and
     over all 24 values better than the paper's own models (MAE 9.8-11.6 mm)."""

@@ -153,12 +153,14 @@ def test_the_unmutated_files_load(folder):
         load_study(folder / "study.yaml")
 
 
+@pytest.mark.slow
 @FUZZ
 @given(data=mutated(VEHICLE))
 def test_mutated_vehicle_files(folder, data):
     _check(load_vehicle, folder / "vehicle.yaml", data)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(data=st.one_of(mutated(TRACK), mutated(FREE_DECAY)))
 def test_mutated_study_files(folder, data):

@@ -20,6 +20,8 @@ import pytest
 from tests.workflow import LOCAL, RESULTS, csv_results, snakemake, snakemake_command, study_folder
 from vdstudy.files import atomic_write
 
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
+
 
 def _wait_for(condition, process, timeout: float = 120) -> None:
     deadline = time.monotonic() + timeout

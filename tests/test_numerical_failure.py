@@ -82,6 +82,7 @@ def test_an_integrator_that_gives_up_fails_the_case_with_the_time(study, tmp_pat
     assert pd.read_parquet(parquet).empty  # nothing that looks like a result
 
 
+@pytest.mark.slow
 def test_a_failing_case_does_not_stop_the_others_and_the_report_lists_it(study):
     folder = study.parent
     snakemake(folder, *LOCAL)  # exits 0: a failed case is a result
@@ -148,6 +149,7 @@ SOFT_STUDIES = {
 }
 
 
+@pytest.mark.slow
 def test_studies_whose_every_case_fails_end_in_reports_the_index_and_the_console(tmp_path):
     vehicle = (ROOT / "vehicles/quarter_car.yaml").read_text()
     vehicle = vehicle.replace("rate: 16 kN/m, preload: -2.4525 kN", "rate: 1.6 kN/m, preload: -0.5 kN")

@@ -50,6 +50,7 @@ def check(study, env) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.mark.slow
 def test_a_kind_of_another_package_runs_through_the_workflow(tmp_path, installed):
     (tmp_path / "study.yaml").write_text(STUDY)
     result = subprocess.run(

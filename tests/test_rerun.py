@@ -6,8 +6,11 @@ import re
 import shutil
 
 import pandas as pd
+import pytest
 
 from tests.workflow import LOCAL, RESULTS, record_times, snakemake, study_folder
+
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
 
 NEW_STEP = ("relative_step: 0.1", "relative_step: 0.3")
 

@@ -17,6 +17,8 @@ import pytest
 from tests.conftest import ROOT
 from tests.workflow import csv_results, snakemake, study_folder
 
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
+
 SLURM_NODE = ROOT / ".ci/slurm-node"
 SLURM = [
     "--profile",

@@ -55,6 +55,7 @@ def sweep_study(write_yaml):
     )
 
 
+@pytest.mark.slow
 def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_yaml, tmp_path):
     plan = make_plan(sweep_study(write_yaml))
     assert [c.name for c in plan.cases] == [

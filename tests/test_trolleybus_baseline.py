@@ -11,6 +11,8 @@ from vdstudy.analysis.extremes import case_extremes
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case
 
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
+
 STUDY = ROOT / "studies/trolleybus_10kmh_baseline.yaml"
 
 

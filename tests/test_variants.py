@@ -160,6 +160,7 @@ def _potential(table, argument: float) -> float:
     return float(cumulative[k] + partial - cumulative[np.searchsorted(grid, 0.0)])
 
 
+@pytest.mark.slow
 def test_energy_is_conserved_without_damping():
     vehicle = load_vehicle(TROLLEYBUS, "bilinear")
     undamped = vehicle.model_copy(

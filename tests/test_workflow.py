@@ -13,6 +13,8 @@ import pytest
 
 from tests.conftest import ROOT
 
+pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
+
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile")]
 TINY = ROOT / "tests/fixtures/quarter_car_two_obstacles.yaml"
 
