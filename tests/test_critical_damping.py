@@ -50,7 +50,8 @@ def test_critical_damping_of_a_one_dof_oscillator_is_two_sqrt_k_m(write_yaml):
         expected = 2 * np.sqrt(STIFFNESS * mass) / 1e3  # kN s/m
         for method in ("free_oscillation", "eigenvalues"):
             row = table.loc[(loading, method)]
-            assert row["critical_total_damping_kNs_per_m"] == pytest.approx(expected, rel=0.01), (loading, method)
+            # measured: 2.4e-8 (free oscillation), 5e-13 (eigenvalues); a 1 % error of the damper law fails here
+            assert row["critical_total_damping_kNs_per_m"] == pytest.approx(expected, rel=1e-6), (loading, method)
             assert row["recommended_low"] == pytest.approx(0.25 * row["critical_total_damping_kNs_per_m"])
     assert table.loc[("base", "free_oscillation"), "bracket_low_scale"] == 3.0
 
@@ -71,7 +72,7 @@ def test_the_workflow_reports_table_2(tmp_path):
     out = tmp_path / "results/one_dof_critical_damping"
     table = pd.read_csv(out / "critical_damping.csv")
     assert set(table["method"]) == {"free_oscillation", "eigenvalues"}
-    assert table["critical_total_damping_kNs_per_m"].to_numpy() == pytest.approx([4.0, 4.0], rel=0.01)
+    assert table["critical_total_damping_kNs_per_m"].to_numpy() == pytest.approx([4.0, 4.0], rel=1e-5)
     html = (out / "report.html").read_text()
     assert "Table 2. Critical total damping" in html and "<svg" in html and "&lt;t" not in html
     assert (out / "report.pdf").stat().st_size > 10_000
