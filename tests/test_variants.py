@@ -136,7 +136,7 @@ def _quarter_car_lift_off(write_yaml, speed: str):
     )
     x0 = system.rest_state(solve_static_equilibrium(system).q)
     times, states, _ = integrate(system, x0, plan.duration, plan.loaded.study.solver)
-    return tire_lift_off(system, times, states)["tire"]
+    return tire_lift_off(system, times, system.forces.evaluate(times, states)[2])["tire"]
 
 
 def test_tire_lift_off_is_measured(write_yaml):

@@ -134,9 +134,11 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     check_finite(times, states, state_names(system), "state")
     values = channel_values(system, plan.loaded.channels, times, states, q_static)
     check_finite(times, np.array(list(values.values())), list(values), "channel")
-    lift_off = tire_lift_off(system, times, states)
+    deflection, _, force = system.forces.evaluate(times, states)  # once, for lift-off and plausibility
+    lift_off = tire_lift_off(system, times, force)
     histories = pd.DataFrame({"time_s": times, **values})
-    implausible = plausibility.findings(system, times, states, q_static, static)
+    deviation = None if static else states[: system.nq] - q_static[:, None]
+    implausible = plausibility.findings(system, times, deflection, force, deviation)
     record = {
         "study": plan.name,
         "case": asdict(case),

@@ -59,10 +59,10 @@ def channel_measure(model: PlantModel, channel) -> PointPair | JointCoordinate:
     return PointPair(channel.a, channel.b, channel.direction)
 
 
-def tire_lift_off(system: VehicleSystem, times: np.ndarray, states: np.ndarray) -> dict[str, dict]:
+def tire_lift_off(system: VehicleSystem, times: np.ndarray, force: np.ndarray) -> dict[str, dict]:
     """Per tire: total time off the road [s], the samples with zero contact force (the tire carries nothing, also
-    while still compressed but rebounding faster than its damping lets it push), and the number of lift-offs."""
-    _, _, force = system.forces.evaluate(times, states)
+    while still compressed but rebounding faster than its damping lets it push), and the number of lift-offs;
+    `force`: every element's force at every sample (ElementForces.evaluate)."""
     step = float(times[1] - times[0]) if times.size > 1 else 0.0
     result = {}
     for i in system.forces.tire_index:

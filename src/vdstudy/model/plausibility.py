@@ -94,11 +94,13 @@ def growing(times: np.ndarray, deviation: np.ndarray) -> list[Finding]:
     ]
 
 
-def findings(system: VehicleSystem, times: np.ndarray, states: np.ndarray, q_static: np.ndarray, static: bool):
-    """Every failed check of a run: `states` (full state, samples), `q_static` the static equilibrium; `static`
-    for a static-load run (its 'times' are load factors, its deviation grows by design)."""
-    deflection, _, force = system.forces.evaluate(times, states)
+def findings(
+    system: VehicleSystem, times: np.ndarray, deflection: np.ndarray, force: np.ndarray, deviation: np.ndarray | None
+) -> list[Finding]:
+    """Every failed check of a run from every element's deflection and force at every sample
+    (ElementForces.evaluate) and the joint coordinates' deviation from the static equilibrium (None for a
+    static-load run: its 'times' are load factors, its deviation grows by design)."""
     result = tire_pulls(system, times, force) + compressed_through(system, times, deflection)
-    if not static:
-        result += growing(times, states[: system.nq] - q_static[:, None])
+    if deviation is not None:
+        result += growing(times, deviation)
     return result

@@ -105,6 +105,12 @@ def check_offsets(path: Path, loaded, offsets, key_prefix: str) -> None:
             raise InputError(f"{path}: {key}.offset: {exc}") from None
 
 
+def table_rows(path: Path) -> list[list[str]]:
+    """The rows of a CSV table (header first), without '#' comment lines and empty lines; no pandas (the checks
+    run in every job that loads a study)."""
+    return [row for row in csv.reader(path.read_text().splitlines()) if row and not row[0].startswith("#")]
+
+
 def check_extremes_reference(path: Path, loaded):
     """A reference table of extremes (`obstacle,value,<channel>,…`, '#' comments): every row names an obstacle of
     the study's obstacle track (1 … n) and `min` or `max`, every further column a monitored channel, so that no
@@ -112,7 +118,7 @@ def check_extremes_reference(path: Path, loaded):
     reference = loaded.reference_path
     if reference is None:
         return loaded
-    rows = [row for row in csv.reader(reference.read_text().splitlines()) if row and not row[0].startswith("#")]
+    rows = table_rows(reference)
     where = f"{path}: reference.file: {reference},"
     if not rows or rows[0][:2] != ["obstacle", "value"]:
         raise InputError(f"{where} the header must start with 'obstacle,value', then monitored channels")

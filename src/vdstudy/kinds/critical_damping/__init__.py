@@ -6,14 +6,13 @@ critical_damping.csv by free oscillation and by eigenvalues (kinds/critical_damp
 
 from __future__ import annotations
 
-import csv
 from dataclasses import replace
 from pathlib import Path
 
 from vdstudy.cases import Case
 from vdstudy.kinds.critical_damping.settings import CriticalDamping
 from vdstudy.registry import StudyKind
-from vdstudy.schema.checks import check_offsets, with_variants
+from vdstudy.schema.checks import check_offsets, table_rows, with_variants
 from vdstudy.schema.errors import InputError
 
 
@@ -74,8 +73,8 @@ def check_reference_rows(path: Path, loaded) -> None:
     """Every row of the reference table (`loading,mode,…`) names a loading and a mode of the study."""
     settings = loaded.study.critical_damping
     where = f"{path}: reference.file: {loaded.reference_path},"
-    lines = [line for line in loaded.reference_path.read_text().splitlines() if line and not line.startswith("#")]
-    rows = list(csv.DictReader(lines))
+    header, *values = table_rows(loaded.reference_path) or [[]]
+    rows = [dict(zip(header, row, strict=False)) for row in values]
     if rows and not {"loading", "mode"} <= set(rows[0]):
         raise InputError(f"{where} the header must have columns 'loading' and 'mode'")
     modes = [mode.name for mode in settings.modes]

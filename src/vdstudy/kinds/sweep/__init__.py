@@ -6,7 +6,6 @@ grid point, with the rational range of the first axis (kinds/sweep/analysis.py).
 
 from __future__ import annotations
 
-import csv
 import itertools
 from dataclasses import replace
 from pathlib import Path
@@ -15,6 +14,7 @@ from vdstudy.cases import Case
 from vdstudy.kinds.sweep.settings import Sweep
 from vdstudy.registry import StudyKind
 from vdstudy.scaling import group_rate
+from vdstudy.schema.checks import table_rows
 from vdstudy.schema.errors import InputError
 from vdstudy.units import UnitError, to_si, unit_scale
 
@@ -77,7 +77,7 @@ def check_reference_grid(path: Path, loaded) -> None:
     on the study's grid, so every reference cell is compared with one of ours."""
     if loaded.reference_path is None:
         return
-    rows = [r for r in csv.reader(loaded.reference_path.read_text().splitlines()) if r and not r[0].startswith("#")]
+    rows = table_rows(loaded.reference_path)
     axes = loaded.study.sweep.axes
     where = f"{path}: reference.file: {loaded.reference_path},"
     labels = [("row", [row[0] for row in rows[1:]])] + (
