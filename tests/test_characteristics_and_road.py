@@ -1,20 +1,27 @@
-"""Force-law evaluation and the obstacle profile, against direct formulas."""
+"""Force-law evaluation (the ramp form of vdstudy.model.network) and the obstacle profile, against direct
+formulas."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from vdstudy.characteristics import LawBank
 from vdstudy.excitations.obstacle_track import TrackRoad, obstacle_height
 from vdstudy.excitations.tracks import LEFT, RIGHT, shifted
+from vdstudy.model.network import NetworkBuilder
 from vdstudy.schema.study import ObstacleTrack
 
 
-def test_law_bank_interpolates_and_extrapolates_every_law_linearly():
+def law_values(tables, arguments: np.ndarray) -> np.ndarray:
+    """Law i (a table or None) at argument i, through a network with one input per law."""
+    builder = NetworkBuilder(len(tables))
+    return builder.build([builder.law(t, builder.input(i)) for i, t in enumerate(tables)]).evaluate(arguments)
+
+
+def test_laws_interpolate_and_extrapolate_linearly():
     table = (np.array([-0.1, 0.0, 0.05, 0.2]), np.array([-30.0, 0.0, 10.0, 70.0]))
     linear = (np.array([-1.0, 1.0]), np.array([5.0 - 2.0, 5.0 + 2.0]))  # 5 + 2 x
-    bank = LawBank([table, None, linear, table])
+    tables = [table, None, linear, table]
     x = np.array([0.025, 0.3, -0.5, -0.3])
     expected = [
         5.0,  # halfway 0 → 0.05
@@ -22,11 +29,11 @@ def test_law_bank_interpolates_and_extrapolates_every_law_linearly():
         5.0 + 2.0 * -0.5,
         -30.0 + (-0.3 + 0.1) * (-30.0 - 0.0) / (-0.1 - 0.0),  # beyond the first point, slope of the first piece
     ]
-    assert bank(x) == pytest.approx(expected)
-    beyond = bank(np.array([0.0, 0.0, 0.0, 0.5]))[3]
+    assert law_values(tables, x) == pytest.approx(expected)
+    beyond = law_values(tables, np.array([0.0, 0.0, 0.0, 0.5]))[3]
     assert beyond == pytest.approx(70.0 + 0.3 * (70.0 - 10.0) / 0.15)  # beyond the last point
     samples = np.tile(x[:, None], (1, 3))
-    assert bank(samples) == pytest.approx(np.tile(np.array(expected)[:, None], (1, 3)))
+    assert law_values(tables, samples) == pytest.approx(np.tile(np.array(expected)[:, None], (1, 3)))
 
 
 def test_obstacle_profile_is_the_standards_circular_segment():
@@ -57,14 +64,14 @@ def test_track_puts_each_obstacle_under_its_wheel_tracks():
         z, _ = road.height_and_slope(shifted(np.full(3, side), crests))
         assert z == pytest.approx(expected)
     flat = road.height_and_slope(shifted(np.array([LEFT, RIGHT]), np.array([10.0, 30.0])))
-    assert flat == (None, None)
+    assert np.array_equal(flat, np.zeros((2, 2)))
 
 
-def test_law_bank_extrapolates_far_beyond_tables_with_large_arguments():
+def test_laws_extrapolate_far_beyond_tables_with_large_arguments():
     # an inverse damper law: force [N] → velocity [m/s]; forces far beyond the table at high damper speeds
     inverse = (np.array([-1000.0, -300.0, 0.0, 600.0, 2500.0]), np.array([-0.5, -0.05, 0.0, 0.05, 0.5]))
     slope = (0.5 - 0.05) / (2500.0 - 600.0)
-    value = LawBank([inverse])(np.array([20000.0]))
+    value = law_values([inverse], np.array([20000.0]))
     assert value[0] == pytest.approx(0.5 + (20000.0 - 2500.0) * slope)
 
 
@@ -74,7 +81,6 @@ def test_coulomb_friction_is_regularized_and_saturates():
     from vdstudy.schema.characteristics import DamperLaw
 
     law = TypeAdapter(DamperLaw).validate_python({"kind": "coulomb", "friction": "4 kN", "regularization": "0.01 m/s"})
-    bank = LawBank([law.as_table()])
     velocities = np.array([-3.0, -0.01, -0.005, 0.0, 0.002, 0.5, 7.0])
-    forces = np.array([bank(np.array([v]))[0] for v in velocities])
+    forces = law_values([law.as_table()], velocities[None, :])[0]
     assert forces == pytest.approx([-4000.0, -4000.0, -2000.0, 0.0, 800.0, 4000.0, 4000.0])

@@ -10,8 +10,7 @@ import pytest
 
 from tests.conftest import ROOT
 from vdstudy import cli
-from vdstudy.model import plausibility
-from vdstudy.model.forces import ElementForces
+from vdstudy.model import families, plausibility
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case
 
@@ -69,15 +68,16 @@ def test_an_obstacle_higher_than_the_suspension_can_take_compresses_it_through_i
 
 @pytest.mark.slow
 def test_a_tire_that_pulls_on_the_road_is_implausible(tmp_path, monkeypatch):
-    def unclamped(self, arguments, internal):  # the tire law without its never-tensile clamp
-        laws = self._laws(arguments)
-        return laws[: self.size] + laws[self.size :]
+    def unclamped(element, inputs, network):  # the tire family without its never-tensile clamp
+        height, rate = inputs.road
+        stiffness = network.law(element.stiffness.as_table(), inputs.argument + height)
+        return stiffness + network.law(element.damping.as_table(), inputs.rate + rate), []
 
     plan = _plan(tmp_path, ("speed: 30 km/h", "speed: 43 km/h"))  # the tire leaves the road at 43 km/h
     _, complete = run_case(plan, plan.case("baseline"))
     assert complete["status"] == "complete" and complete["plausibility"] == []
     assert complete["tire_lift_off"]["tire"]["lift_offs"] >= 1
-    monkeypatch.setattr(ElementForces, "_element_forces", unclamped)
+    monkeypatch.setitem(families.FAMILIES, "tire_contact", families.Family(unclamped, touches_road=True))
     _, record = run_case(plan, plan.case("baseline"))
     assert record["status"] == "implausible" and _checks(record) == {"tire_pulls"}
     assert "tire 'tire' pulls on the road: -" in record["reason"]

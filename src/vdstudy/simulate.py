@@ -48,7 +48,7 @@ def state_names(system: VehicleSystem) -> list[str]:
         names[system.nq + v_index] = f"velocity of joint {joint!r} ({coordinate})"
     elements = system.vehicle.force_elements
     return names + [
-        f"internal damper deflection of force element {elements[i].name!r}" for i in system.forces.series_index
+        f"internal damper deflection of force element {elements[i].name!r}" for i in system.forces.internal_owner
     ]
 
 
@@ -123,7 +123,7 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     case = plan.resolved(case)  # a case made by hand (tests, benches) gets its speed, run length and offsets
     vehicle = scaled_vehicle(plan.loaded.vehicle_for(case.variant), case.scales)
     duration, windows, speed = case.duration, case.windows, case.speed
-    system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics)
+    system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics, duration)
     sim0 = time.perf_counter()
     static = study.excitation is not None and study.excitation.kind == "static_load"
     if static:
@@ -132,9 +132,10 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
         times, states, q_static, statics, statistics = _drive(plan, case, system, duration)
     simulation_wall = time.perf_counter() - sim0
     check_finite(times, states, state_names(system), "state")
-    values = channel_values(system, plan.loaded.channels, times, states, q_static)
+    elements = system.forces.evaluate(times, states)  # once, for the channels, lift-off and plausibility
+    values = channel_values(system, plan.loaded.channels, times, states, q_static, elements)
     check_finite(times, np.array(list(values.values())), list(values), "channel")
-    deflection, _, force = system.forces.evaluate(times, states)  # once, for lift-off and plausibility
+    deflection, _, force = elements
     lift_off = tire_lift_off(system, times, force)
     histories = pd.DataFrame({"time_s": times, **values})
     deviation = None if static else states[: system.nq] - q_static[:, None]

@@ -140,14 +140,36 @@ class FadedProfile:
     """A rail/road profile whose irregularities fade in over the first `fade_in` metres (x ≥ 0).
 
     The weight is the C1-smooth step 3u² − 2u³, u = x / fade_in, so the road slope has no jump (a C1 road
-    halves the integrator's steps, DESIGN.md).
+    halves the integrator's steps, DESIGN.md). Under a moving contact point height and slope are interpolated
+    linearly between `knots` (vdstudy.model.road_input): the profile's grid, exact where the weight is 1, and
+    `FADE_SUBDIVISION` knots per grid step over the fade-in, where the interpolation errs by about 1e-8 m.
 
     Behind the start (x < 0, where the rear axles stand at t = 0) the track is level, so the vehicle starts
     from its static equilibrium; lookup coordinates as vdstudy.excitations.tracks.
     """
 
-    profile: object  # anything with height_and_slope(shifted_x), e.g. a RandomRailProfile
+    profile: object  # anything with height_and_slope(shifted_x) and a grid `spacing`, e.g. a RandomRailProfile
     fade_in: float  # m
+
+    INTERPOLATION = "linear"
+    FADE_SUBDIVISION = 8
+
+    @property
+    def extent(self) -> float:
+        """Road length [m] before the profile repeats."""
+        return self.profile.period
+
+    def knots(self, lookup_x: float, distance: float) -> np.ndarray:
+        """Lookup coordinates from `lookup_x` to `distance` [m] further along its track: the profile's grid points,
+        subdivided over the fade-in, and both ends."""
+        side, start = unshifted(lookup_x)
+        spacing = self.profile.spacing
+        grid = np.arange(math.ceil(start / spacing), math.floor((start + distance) / spacing) + 1) * spacing
+        fine = np.arange(0.0, self.fade_in, spacing / self.FADE_SUBDIVISION)
+        fine = fine[(fine > start) & (fine < start + distance)]
+        x = np.sort(np.concatenate([[start, start + distance], grid, fine]))
+        x = x[np.concatenate([[True], np.diff(x) > 1e-6 * spacing])]  # a grid point met again by the subdivision
+        return x + side * TRACK_SHIFT
 
     def height_and_slope(self, shifted_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         z, slope = self.profile.height_and_slope(shifted_x)

@@ -5,12 +5,13 @@ Windows: one per obstacle, from the front axle reaching it until just before it 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from vdstudy.cases import Window
-from vdstudy.excitations.tracks import LEFT, RIGHT, shifted, track_of
+from vdstudy.excitations.tracks import LEFT, RIGHT, TRACK_SHIFT, shifted, track_of, unshifted
 from vdstudy.schema.elements import TireContact
 from vdstudy.schema.errors import InputError
 from vdstudy.schema.study import ObstacleTrack
@@ -31,8 +32,13 @@ def obstacle_height(xi: np.ndarray, height: float, radius: float, length: float)
 class TrackRoad:
     """Obstacles on the left and right wheel tracks of a smooth road, in one sorted lookup table.
 
-    Positions are lookup coordinates (vdstudy.excitations.tracks.shifted).
+    Positions are lookup coordinates (vdstudy.excitations.tracks.shifted). Under a moving contact point the road is
+    flat between `arcs` and a cubic Hermite curve through the exact heights and slopes at the knots of each arc
+    (vdstudy.model.road_input): with knots 2 mm apart it departs from the standard's circle by less than 1e-11 m
     """
+
+    INTERPOLATION = "cubic_hermite_arcs"
+    KNOT_SPACING = 0.002  # [m]
 
     starts: np.ndarray  # obstacle start positions (shifted) [m], sorted
     heights: np.ndarray  # [m]
@@ -50,13 +56,25 @@ class TrackRoad:
         starts, heights, radii, lengths = (np.array(column) for column in zip(*rows, strict=True))
         return cls(starts=starts, heights=heights, radii=radii, lengths=lengths)
 
-    def height_and_slope(self, shifted_x: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
-        """Road height [m] and slope [-] at lookup coordinates (tracks.shifted); (None, None) if all flat."""
+    def height_and_slope(self, shifted_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Road height [m] and slope [-] at lookup coordinates (tracks.shifted)."""
         k = np.maximum(np.searchsorted(self.starts, shifted_x, side="right") - 1, 0)
         local = shifted_x - self.starts[k]
-        if not np.any((local >= 0.0) & (local <= self.lengths[k])):
-            return None, None  # the common case: every point on the flat road
         return obstacle_height(local, self.heights[k], self.radii[k], self.lengths[k])
+
+    @property
+    def extent(self) -> float:
+        """Road coordinate [m] of the end of the last obstacle."""
+        return float(np.max(unshifted(self.starts + self.lengths)[1]))
+
+    def arcs(self, lookup_x: float) -> list[np.ndarray]:
+        """Knots (lookup coordinates) of every obstacle on the track of lookup coordinate `lookup_x` not yet behind
+        it, in driving order."""
+        ahead = (np.abs(self.starts - lookup_x) < TRACK_SHIFT / 2) & (self.starts + self.lengths >= lookup_x)
+        return [
+            np.linspace(start, start + length, math.ceil(length / self.KNOT_SPACING) + 1)
+            for start, length in zip(self.starts[ahead], self.lengths[ahead], strict=True)
+        ]
 
 
 ROAD = "vdstudy.excitations.obstacle_track:TrackRoad.from_track"

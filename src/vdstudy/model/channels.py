@@ -12,12 +12,18 @@ from vdstudy.units import unit_scale
 
 
 def channel_values(
-    system: VehicleSystem, names: tuple[str, ...], times: np.ndarray, states: np.ndarray, q_static: np.ndarray
+    system: VehicleSystem,
+    names: tuple[str, ...],
+    times: np.ndarray,
+    states: np.ndarray,
+    q_static: np.ndarray,
+    elements: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
 ) -> dict[str, np.ndarray]:
-    """Values of the named channels in their own units at `times` [s]; `states` is [q; v; z] × samples."""
+    """Values of the named channels in their own units at `times` [s]; `states` is [q; v; z] × samples;
+    `elements`: ElementForces.evaluate(times, states) if the caller has it already."""
     vehicle, forces, nq = system.vehicle, system.forces, system.nq
     q = states[:nq]
-    s, sd, element_force = forces.evaluate(times, states)
+    s, sd, element_force = elements if elements is not None else forces.evaluate(times, states)
     s_static, _, _ = forces.evaluate(np.zeros(1), system.rest_state(q_static)[:, None])
     index = {name: i for i, name in enumerate(forces.names)}
     displacements = _measured_channels(system, names, q, q_static)

@@ -6,11 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 
-from vdstudy.excitations.obstacle_track import TrackRoad
-from vdstudy.model.forces import ElementForces, force_system
+from vdstudy.model.force_diagram import add_forces, set_load_factor
+from vdstudy.model.forces import ElementForces, tire_lookup
 from vdstudy.model.kinematics import KINEMATICS, element_measures
 from vdstudy.model.plant import PlantModel, build_plant
+from vdstudy.model.road_input import RoadInput
 from vdstudy.schema.vehicle import Vehicle
 
 
@@ -23,6 +25,7 @@ class VehicleSystem:
     plant_model: PlantModel
     forces: ElementForces
     diagram: Diagram
+    load_source: ConstantVectorSource  # λ of the diagram (set per context from forces.load_factor)
 
     @property
     def plant(self):
@@ -37,24 +40,33 @@ class VehicleSystem:
         return np.concatenate([q, np.zeros(self.plant.num_velocities()), self.forces.internal_at_rest(q)])
 
     def state_derivatives(self, context, x: np.ndarray, t: float = 0.0) -> np.ndarray:
-        """Time derivative of the continuous state [q; v] at time t [s] (uses and modifies `context`)."""
+        """Time derivative of the continuous state [q; v; z] at time t [s] and the load factor forces.load_factor
+        (uses and modifies `context`)."""
+        set_load_factor(self.load_source, context, self.forces.load_factor)
         context.SetTime(t)
         context.SetContinuousState(x)
         return self.diagram.EvalTimeDerivatives(context).CopyToVector()
 
 
 def build_system(
-    vehicle: Vehicle, road: TrackRoad | None = None, speed: float = 0.0, kinematics: str = "linearized"
+    vehicle: Vehicle,
+    road=None,
+    speed: float = 0.0,
+    kinematics: str = "linearized",
+    duration: float | None = None,
 ) -> VehicleSystem:
-    """Build the diagram: MultibodyPlant ← ForceSystem(plant state), road moving at `speed` [m/s]."""
+    """Build the diagram: MultibodyPlant ← force network (vdstudy.model.force_diagram) ← plant state, and the road
+    model `road` (vdstudy.excitations.road_of; None: level) moving at `speed` [m/s] for `duration` [s] (default:
+    until the front axle reaches the road's `extent`)."""
     builder = DiagramBuilder()
     plant_model = build_plant(vehicle)
     plant = builder.AddSystem(plant_model.plant)
     element_kinematics = KINEMATICS[kinematics](element_measures(vehicle, plant_model), plant_model)
-    forces = ElementForces(vehicle, element_kinematics, road, speed, plant.num_positions())
-    forces_system = builder.AddSystem(force_system(forces, plant.num_positions(), plant.num_velocities()))
-    builder.Connect(plant.get_state_output_port(), forces_system.state_port())
-    builder.Connect(forces_system.get_output_port(0), plant.get_applied_generalized_force_input_port())
+    road_input = None
+    if road is not None and speed > 0:
+        road_input = RoadInput(road, tire_lookup(vehicle), speed, duration or road.extent / speed)
+    forces = ElementForces(vehicle, element_kinematics, road_input)
+    load_source = add_forces(builder, plant, forces)
     builder.ExportOutput(plant.get_state_output_port(), "state")
     diagram = builder.Build()
     # The diagram's continuous state is the plant's [q; v] followed by the force system's z (build order).
@@ -65,5 +77,10 @@ def build_system(
     if not np.array_equal(plant_state, probe[: plant_state.size]):
         raise AssertionError("unexpected order of the diagram's continuous state")
     return VehicleSystem(
-        vehicle=vehicle, kinematics=kinematics, plant_model=plant_model, forces=forces, diagram=diagram
+        vehicle=vehicle,
+        kinematics=kinematics,
+        plant_model=plant_model,
+        forces=forces,
+        diagram=diagram,
+        load_source=load_source,
     )

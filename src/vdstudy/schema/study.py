@@ -86,8 +86,8 @@ class InitialOffset(Strict):
 class RandomTrack(Strict):
     """Random vertical irregularities of both rails (or wheel tracks) from a published PSD, seeded.
 
-    The front axle starts at road coordinate 0 and drives `length`; the irregularities fade in linearly over the
-    first `fade_in` metres, so the vehicle starts from its static equilibrium on a level track.
+    The front axle starts at road coordinate 0 and drives `length`; the irregularities fade in smoothly (C1) over
+    the first `fade_in` metres, so the vehicle starts from its static equilibrium on a level track.
     """
 
     kind: Literal["random_track"]
