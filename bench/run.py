@@ -3,8 +3,9 @@
 Figures: real-time factor of the whole case (model build + static equilibrium + simulation + channels) in
 process and as a fresh `python -m vdstudy simulate` process (imports included); the cost of one derivative
 evaluation of the full diagram divided by the plant alone; peak memory of one case process; the pipeline's
-per-job overhead (simulate job wall time minus its simulation time, on the small sensitivity study of
-tests/fixtures, one job at a time) and the import time it is made of; the time of a no-op rerun of every default
+per-job overhead (simulate job wall time minus the case's own wall time in process, on the small sensitivity study
+of tests/fixtures, one job at a time: the first job starts the pool of warm workers, vdstudy.workers) and the
+import time a fresh process pays; the time of a no-op rerun of every default
 study (results/ is brought up to date first, as by `make run`, which takes long the first time).
 """
 
@@ -47,36 +48,53 @@ def best_of(function, repeats: int) -> float:
     return min(times)
 
 
-def derivative_costs(plan, evaluations: int = 3000) -> dict:
-    from vdstudy.excitations.obstacle_track import TrackRoad
+def timed_evaluations(system, context, state, times: np.ndarray):
+    """A function returning the mean wall time [s] of one derivative evaluation of `system` at `state`, `times`."""
+
+    def run() -> float:
+        start = time.perf_counter()
+        for t in times:
+            context.SetTime(t)
+            context.SetContinuousState(state)
+            system.EvalTimeDerivatives(context)
+        return (time.perf_counter() - start) / times.size
+
+    return run
+
+
+def derivative_costs(plan, evaluations: int = 300, rounds: int = 40) -> dict:
+    """Cost of one derivative evaluation [µs]: the full diagram and the plant alone (zero applied force), each
+    the fastest of `rounds` interleaved runs, so that a busy machine slows both alike."""
+    from vdstudy.excitations import road_of
     from vdstudy.model.statics import solve_static_equilibrium
     from vdstudy.model.system import build_system
 
-    study = plan.loaded.study
-    system = build_system(plan.loaded.vehicle, TrackRoad.from_track(study.excitation), study.speed)
-    x = system.rest_state(solve_static_equilibrium(system).q)  # with the force system's internal states
-    diagram_context = system.diagram.CreateDefaultContext()
-    plant_context = system.plant.CreateDefaultContext()
-    system.plant.get_applied_generalized_force_input_port().FixValue(plant_context, np.zeros(system.nq))
-    # Sample times over the whole run, so obstacles (the expensive branch of the road) count as often as in a case.
-    times = np.linspace(0.0, plan.duration, evaluations)
-
-    def evaluate(system_, context, state):
-        def run():
-            for t in times:
-                context.SetTime(t)
-                context.SetContinuousState(state)
-                system_.EvalTimeDerivatives(context)
-
-        return run
-
-    full = best_of(evaluate(system.diagram, diagram_context, x), 5) / evaluations
-    plant = best_of(evaluate(system.plant, plant_context, x[: 2 * system.nq]), 5) / evaluations
-    return {
-        "derivative_evaluation_full_diagram_us": full * 1e6,
-        "derivative_evaluation_plant_only_us": plant * 1e6,
-        "force_system_overhead_ratio": full / plant,
-    }
+    case = plan.resolved(plan.cases[0])
+    times = np.linspace(0.0, case.duration, evaluations)  # over the whole run: obstacles count as in a case
+    figures = {}
+    for kinematics in ("linearized", "exact"):
+        system = build_system(plan.loaded.vehicle, road_of(plan.loaded.study.excitation), case.speed, kinematics)
+        x = system.rest_state(solve_static_equilibrium(system).q)  # with the internal states
+        plant_context = system.plant.CreateDefaultContext()
+        system.plant.get_applied_generalized_force_input_port().FixValue(plant_context, np.zeros(system.nq))
+        runs = {
+            "full": timed_evaluations(system.diagram, system.diagram.CreateDefaultContext(), x, times),
+            "plant": timed_evaluations(system.plant, plant_context, x[: 2 * system.nq], times),
+        }
+        best = dict.fromkeys(runs, np.inf)
+        for _ in range(rounds):
+            for name in runs:
+                best[name] = min(best[name], runs[name]())
+        label = "" if kinematics == "linearized" else "_exact"
+        figures |= {
+            f"derivative_evaluation_full_diagram{label}_us": best["full"] * 1e6,
+            f"derivative_evaluation_plant_only{label}_us": best["plant"] * 1e6,
+            f"force_system_overhead_ratio{label}": best["full"] / best["plant"],
+        }
+    figures["exact_over_linearized_derivative"] = (
+        figures["derivative_evaluation_full_diagram_exact_us"] / figures["derivative_evaluation_full_diagram_us"]
+    )
+    return figures
 
 
 def case_in_process(plan) -> dict:
@@ -127,7 +145,8 @@ def _wall(command: list[str], cwd: Path = ROOT) -> float:
 
 
 def job_overhead() -> dict:
-    """Simulate jobs of the small study, one at a time: job wall time (Snakemake's benchmark) − simulation time."""
+    """Simulate jobs of the small study, one at a time: job wall time (Snakemake's benchmark) − the case's own
+    wall time in process (model, statics, simulation, channels: `case_wall_s` of its record)."""
     with tempfile.TemporaryDirectory() as folder:
         study = Path(folder) / "study.yaml"
         study.write_text(SMALL_STUDY.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/"))
@@ -141,11 +160,12 @@ def job_overhead() -> dict:
             record = json.loads(
                 Path(folder, "results", benchmark.parent.name, "cases", f"{benchmark.stem}.json").read_text()
             )
-            overheads.append(job_wall - record["statistics"]["simulation_wall_s"])
+            overheads.append(job_wall - record["statistics"]["case_wall_s"])
     imports = best_of(lambda: _wall([sys.executable, "-c", "import vdstudy.cli, vdstudy.simulate"]), 3)
     bare = best_of(lambda: _wall([sys.executable, "-c", "pass"]), 3)
     return {
         "job_overhead_mean_s": float(np.mean(overheads)),
+        "job_overhead_median_s": float(np.median(overheads)),  # a warm worker's; the first job starts the pool
         "job_overhead_max_s": float(np.max(overheads)),
         "job_overhead_jobs": len(overheads),
         "job_imports_s": imports - bare,

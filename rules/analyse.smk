@@ -8,6 +8,8 @@ rule extremes:
         metrics="results/{study}/metrics.csv",
     log:
         "logs/extremes/{study}.log",
+    benchmark:
+        "benchmarks/extremes/{study}.tsv"
     params:
         study=get_study_file,
         results=lambda wildcards: f"results/{wildcards.study}",
@@ -28,6 +30,8 @@ rule analyse:
         "results/{study}/{analysis}.csv",
     log:
         "logs/analyse/{study}/{analysis}.log",
+    benchmark:
+        "benchmarks/analyse/{study}/{analysis}.tsv"
     wildcard_constraints:
         analysis="|".join(ANALYSIS_NAMES) or "no_analysis",
     params:

@@ -21,6 +21,8 @@ rule report:
         summary="results/{study}/summary.json",
     log:
         "logs/report/{study}.log",
+    benchmark:
+        "benchmarks/report/{study}.tsv"
     params:
         study=get_study_file,
         results=lambda wildcards: f"results/{wildcards.study}",

@@ -1,5 +1,5 @@
-# Rules run the project's own interpreter (the .venv of `make run`, pinned by constraints.txt), so they
-# need no conda environment; `run:` hands the command to a subprocess, one per job and core.
+# A simulate job hands its case to the run's warm worker processes (vdstudy.workers: one per core, imports paid
+# once per worker, not per job); under the local profile run: blocks execute in threads of this process.
 rule simulate:
     input:
         get_case_inputs,
@@ -17,7 +17,11 @@ rule simulate:
         study=get_study_file,
         fingerprint=get_case_fingerprint,
     run:
-        shell(
-            "{PYTHON:q} -m vdstudy simulate --study {params.study:q} --case {wildcards.case:q} "
-            "--parquet {output.histories:q} --record {output.record:q} 2> {log:q}"
+        simulate_in_worker(
+            workflow.cores,
+            params.study,
+            wildcards.case,
+            output.histories,
+            output.record,
+            log[0],
         )

@@ -5,32 +5,15 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import traceback
 from pathlib import Path
 
 from vdstudy.schema.errors import InputError
 
 
 def _simulate(args) -> int:
-    import pandas as pd
+    from vdstudy.workers import simulate_files
 
-    from vdstudy.plan import make_plan
-    from vdstudy.simulate import run_case, write_case
-
-    plan = make_plan(args.study)
-    case = plan.case(args.case)
-    try:
-        histories, record = run_case(plan, case)
-    except (ArithmeticError, RuntimeError) as exc:
-        # A numerical failure is a result too: recorded as failed with its reason, never as valid data. Drake's
-        # errors, StaticEquilibriumError and IntegrationError (NaN or infinite state) are RuntimeErrors.
-        traceback.print_exc()
-        record = {"study": plan.name, "case": {"name": case.name}, "status": "failed", "reason": str(exc)}
-        histories = pd.DataFrame({"time_s": []})
-        print(f"case {case.name} of {plan.name} FAILED: {exc}", file=sys.stderr)
-    if record["status"] == "implausible":
-        print(f"case {case.name} of {plan.name} is IMPLAUSIBLE: {record['reason']}", file=sys.stderr)
-    write_case(histories, record, Path(args.parquet), Path(args.record))
+    simulate_files(args.study, args.case, args.parquet, args.record)
     return 0
 
 

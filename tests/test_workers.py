@@ -1,0 +1,86 @@
+"""The warm worker pool of the simulate jobs (vdstudy.workers): same files as the command, plans reread when a
+file changes, a worker that dies fails its job and not the next one."""
+
+from __future__ import annotations
+
+import json
+import os
+import threading
+import time
+
+import pandas as pd
+import psutil
+import pytest
+
+from tests.conftest import ROOT
+from vdstudy import cli, workers
+
+
+@pytest.fixture
+def study(tmp_path):
+    vehicle = tmp_path / "quarter_car.yaml"
+    vehicle.write_text((ROOT / "vehicles/quarter_car.yaml").read_text())
+    text = (ROOT / "tests/fixtures/quarter_car_sensitivity.yaml").read_text()
+    path = tmp_path / "study.yaml"
+    path.write_text(text.replace("../../vehicles/quarter_car.yaml", str(vehicle)))
+    return path, vehicle
+
+
+def run(study_path, case: str, folder) -> tuple[pd.DataFrame, dict]:
+    parquet, record, log = (str(folder / f"{case}.{ext}") for ext in ("parquet", "json", "log"))
+    workers.simulate_in_worker(1, str(study_path), case, parquet, record, log)
+    return pd.read_parquet(parquet), json.loads((folder / f"{case}.json").read_text())
+
+
+@pytest.mark.slow
+def test_a_worker_writes_what_the_command_writes_and_rereads_a_changed_vehicle(study, tmp_path):
+    path, vehicle = study
+    histories, record = run(path, "baseline", tmp_path)
+    cli.main(
+        ["simulate", "--study", str(path), "--case", "baseline", "--parquet", str(tmp_path / "cli.parquet")]
+        + ["--record", str(tmp_path / "cli.json")]
+    )
+    by_command = json.loads((tmp_path / "cli.json").read_text())
+    assert pd.read_parquet(tmp_path / "cli.parquet").equals(histories)
+    assert {k: v for k, v in record.items() if k != "statistics"} == {
+        k: v for k, v in by_command.items() if k != "statistics"
+    }
+    # the same worker, a heavier sprung mass: the cached plan is not reused
+    vehicle.write_text(vehicle.read_text().replace("mass: 250", "mass: 300", 1))
+    heavier, again = run(path, "baseline", tmp_path)
+    assert again["inputs_hash"] != record["inputs_hash"]
+    assert not heavier["suspension_deflection"].equals(histories["suspension_deflection"])
+
+
+def kill_workers() -> None:
+    for child in psutil.Process().children(recursive=True):
+        if child.ppid() != os.getpid():
+            child.kill()  # a worker (forked by the fork server, a child of this process)
+
+
+@pytest.mark.slow
+def test_a_worker_that_dies_fails_its_job_and_the_next_job_runs(study, tmp_path):
+    path, _ = study
+    long = tmp_path / "long.yaml"  # a 4 min drive: still running when its worker is killed
+    long.write_text(path.read_text().replace("run_out: 3 m", "run_out: 2000 m"))
+    run(path, "baseline", tmp_path)  # the pool is up
+    failure = []
+
+    def job():
+        try:
+            run(long, "baseline", tmp_path)
+        except RuntimeError as exc:
+            failure.append(str(exc))
+
+    thread = threading.Thread(target=job)
+    thread.start()
+    time.sleep(2.0)
+    kill_workers()
+    thread.join(timeout=120)
+    assert failure and "died" in failure[0] and "case baseline of" in failure[0]
+    _, record = run(path, "suspension_damping+0.1", tmp_path)
+    assert record["status"] == "complete"
+    kill_workers()  # idle: the next job starts a new pool and runs
+    time.sleep(0.5)
+    _, record = run(path, "suspension_damping-0.1", tmp_path)
+    assert record["status"] == "complete"
