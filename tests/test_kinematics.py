@@ -89,3 +89,18 @@ def test_velocity_rows_are_the_derivatives_of_the_deflections(write_yaml):
     s_minus, _ = kinematics.values_and_rows(q - h * qdot)
     _, rows = kinematics.values_and_rows(q)
     assert rows @ v == pytest.approx((s_plus - s_minus) / (2 * h), abs=1e-7)
+
+
+def test_the_spherical_joints_angle_rates_are_drakes():
+    """The analytic map from angular velocity to roll-pitch-yaw rates against Drake's, at large angles."""
+    vehicle = load_vehicle(ROOT / "vehicles/skoda_21tr.yaml")
+    model = build_plant(vehicle)
+    kinematics = ExactKinematics(element_measures(vehicle, model), model)
+    context = model.plant.CreateDefaultContext()
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        q = rng.normal(scale=0.5, size=model.plant.num_positions())
+        model.plant.SetPositions(context, q)
+        drake = model.plant.MakeVelocityToQDotMap(context).toarray()
+        assert kinematics._points.velocity_to_qdot(q) == pytest.approx(drake, abs=1e-12)
+        assert not np.allclose(drake, np.eye(*drake.shape))  # the spherical joint's block is not the identity
