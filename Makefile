@@ -9,7 +9,7 @@ CORES ?= 2
 PDF_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-dejavu-core
 TEST_PACKAGES := $(PDF_PACKAGES) chromium chromium-driver
 
-.PHONY: run test test-quick bench lint schemas clean system-packages test-system-packages
+.PHONY: run test test-quick bench bench-large lint schemas clean system-packages test-system-packages
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(MAKE) --no-print-directory system-packages PACKAGES="$(PDF_PACKAGES)"
@@ -34,6 +34,11 @@ bench: $(STAMP)
 	$(BIN)/python bench/run.py --out bench/results.json
 	$(BIN)/python bench/study_parallelism.py --out bench/results.json
 	$(BIN)/python bench/identification.py --out bench/results.json
+	$(BIN)/python bench/integrators.py --out bench/results.json
+
+# Opt-in (about half an hour on 2 cores): the 5,000-case study of issue 14.
+bench-large: $(STAMP)
+	$(BIN)/python bench/large_study.py --out bench/results.json
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench scripts
