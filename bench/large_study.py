@@ -4,9 +4,9 @@ bench/results.json (issue 14).
 The study is a synthetic sweep of the quarter car (tests' vehicle): 50 suspension damping rates × 100 speeds on a
 40 m random road, so each case simulates about 1-7 s of a 2-DOF model and the figures measure the pipeline, not
 the physics. Figures: `make_plan` time; Snakemake's dry run (parse + DAG of every job); the run, killed with
-SIGKILL after `--kill-after` s and resumed to the end (total wall, cases done before the kill, Σ simulate job
-times); peak memory of the Snakemake process; the extremes and analysis jobs and the report, each timed in the
-resumed run's benchmarks; a final no-op rerun.
+SIGKILL after `--kill-after` s, unlocked and resumed to the end (total wall, cases done before the kill, Σ
+simulate job times); peak memory of the Snakemake process; the extremes and analysis jobs and the report,
+each timed in the resumed run's benchmarks; a final no-op rerun.
 """
 
 from __future__ import annotations
@@ -118,6 +118,7 @@ def main() -> None:
         first_s, first_memory, killed = timed(snakemake(study), folder, kill_after=args.kill_after)
         records = list((folder / "results/large_sweep/cases").glob("*.json"))
         done_at_kill = sum(1 for r in records if json.loads(r.read_text())["status"] != "failed")
+        unlock_s, _, _ = timed(snakemake(study, "--unlock"), folder)  # a killed run leaves its lock (README)
         resumed_s, resumed_memory, _ = timed(snakemake(study), folder)
         noop_s, _, _ = timed(snakemake(study), folder)
         statuses = [json.loads(r.read_text())["status"] for r in (folder / "results/large_sweep/cases").glob("*.json")]
@@ -129,8 +130,9 @@ def main() -> None:
             "large_study_first_run_s": first_s,
             "large_study_killed": killed,
             "large_study_cases_done_at_kill": done_at_kill,
+            "large_study_unlock_s": unlock_s,
             "large_study_resumed_run_s": resumed_s,
-            "large_study_total_wall_s": first_s + resumed_s,
+            "large_study_total_wall_s": first_s + unlock_s + resumed_s,
             "large_study_complete_cases": statuses.count("complete"),
             "large_study_sum_of_simulate_job_times_s": sum(simulate),
             "large_study_mean_simulate_job_s": float(np.mean(simulate)) if simulate else None,

@@ -4,7 +4,9 @@ file changes, a worker that dies fails its job and not the next one."""
 from __future__ import annotations
 
 import json
-import os
+import signal
+import subprocess
+import sys
 import threading
 import time
 
@@ -52,10 +54,13 @@ def test_a_worker_writes_what_the_command_writes_and_rereads_a_changed_vehicle(s
     assert not heavier["suspension_deflection"].equals(histories["suspension_deflection"])
 
 
+def workers_of(process: psutil.Process) -> list[psutil.Process]:
+    return [child for child in process.children() if "spawn_main" in " ".join(child.cmdline())]
+
+
 def kill_workers() -> None:
-    for child in psutil.Process().children(recursive=True):
-        if child.ppid() != os.getpid():
-            child.kill()  # a worker (forked by the fork server, a child of this process)
+    for worker in workers_of(psutil.Process()):
+        worker.kill()
 
 
 @pytest.mark.slow
@@ -84,3 +89,22 @@ def test_a_worker_that_dies_fails_its_job_and_the_next_job_runs(study, tmp_path)
     time.sleep(0.5)
     _, record = run(path, "suspension_damping-0.1", tmp_path)
     assert record["status"] == "complete"
+
+
+@pytest.mark.slow
+def test_the_workers_of_a_killed_run_exit(study, tmp_path):
+    path, _ = study
+    script = (
+        "import sys, time; from vdstudy import workers\n"
+        f"workers.simulate_in_worker(2, {str(path)!r}, 'baseline', *[{str(tmp_path)!r} + '/b.' + e for e in "
+        "('parquet', 'json', 'log')])\n"
+        "print('ready', flush=True); time.sleep(600)\n"
+    )
+    owner = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert owner.stdout.readline().strip() == "ready"
+    pool = workers_of(psutil.Process(owner.pid))
+    assert pool  # started on demand: one worker for the one job
+    owner.send_signal(signal.SIGKILL)  # as a SIGKILLed Snakemake: no atexit, no pool shutdown
+    owner.wait()
+    gone, alive = psutil.wait_procs(pool, timeout=5 * workers.OWNER_CHECK_S + 5)
+    assert not alive, f"workers left behind: {[p.pid for p in alive]}"

@@ -22,3 +22,5 @@ set-resources:
   analyse: {mem_mb: 1000, runtime: 10, cpus_per_task: 1}
   report: {mem_mb: 2000, runtime: 20, cpus_per_task: 1}
   index: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+# Greedy job selection (see profiles/local): the ILP over thousands of ready cases costs more than it saves.
+scheduler: greedy

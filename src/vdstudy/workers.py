@@ -3,10 +3,10 @@
 A fresh `python -m vdstudy simulate` process spends about a second importing pydrake, pandas, pint and scipy
 and reading the study before its case starts, longer than many cases simulate. Under the local profile the
 rules' `run:` blocks execute in threads of the Snakemake process (`force-use-threads`), so a simulate job hands
-its case to a pool of worker processes started once per run, one per core: each worker imports once and keeps
-the plans it has read while their files are unchanged. A job's inputs, outputs, log, fingerprint and rerun
-behaviour are those of the process it replaces; a worker that dies fails its job as a crashed process did, and
-the next job starts a new pool.
+its case to a pool of worker processes started once per run, one per core: each worker imports once, keeps the
+plans it has read while their files are unchanged, and exits when the process that started it is gone. A job's
+inputs, outputs, log, fingerprint and rerun behaviour are those of the process it replaces; a worker that dies
+fails its job as a crashed process did, and the next job starts a new pool.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import multiprocessing
 import os
 import sys
 import threading
+import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -22,6 +23,7 @@ from contextlib import redirect_stderr
 from pathlib import Path
 
 TASKS_PER_WORKER = 500  # a worker is replaced after this many cases, so nothing it accumulates grows unbounded
+OWNER_CHECK_S = 1.0  # [s] how often a worker checks that the process that started it is alive
 
 _lock = threading.Lock()
 _pool: ProcessPoolExecutor | None = None
@@ -76,14 +78,31 @@ def _job(study: str, case: str, parquet: str, record: str, log: str) -> None:
         simulate_files(study, case, parquet, record)
 
 
+def _watch_owner(owner: int) -> None:
+    """In a worker: exit as soon as the process that started it is gone (a SIGKILLed Snakemake leaves no idle
+    workers behind); then import what every case needs, before the first job."""
+
+    def watch():
+        while os.getppid() == owner:
+            time.sleep(OWNER_CHECK_S)
+        os._exit(1)  # a case in progress leaves nothing: its files are written atomically
+
+    threading.Thread(target=watch, daemon=True).start()
+    import vdstudy.simulate  # noqa: F401
+
+
 def _executor(workers: int) -> ProcessPoolExecutor:
     global _pool
     with _lock:
         if _pool is None:
             os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core per worker, as one job per core
-            context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(["vdstudy.simulate"])  # imported once, inherited by every worker
-            _pool = ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=TASKS_PER_WORKER)
+            _pool = ProcessPoolExecutor(
+                workers,
+                mp_context=multiprocessing.get_context("spawn"),  # fresh interpreters: the parent runs threads
+                initializer=_watch_owner,
+                initargs=(os.getpid(),),
+                max_tasks_per_child=TASKS_PER_WORKER,
+            )
         return _pool
 
 

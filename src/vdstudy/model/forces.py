@@ -29,7 +29,7 @@ class ElementForces:
 
     def __init__(self, vehicle: Vehicle, kinematics, road_input: RoadInput | None):
         """`kinematics`: a LinearizedKinematics or ExactKinematics of the vehicle's element measures;
-        `road_input`: the road under the tires (`road_input`), None for a level road."""
+        `road_input`: the road under the tires (vdstudy.model.road_input.RoadInput), None for a level road."""
         elements = vehicle.force_elements
         self.kinematics = kinematics
         self.names = [e.name for e in elements]
@@ -39,7 +39,7 @@ class ElementForces:
         self.internal_owner = np.array([i for i, f in enumerate(families) for _ in range(f.internal_states)], dtype=int)
         self.internal_size = self.internal_owner.size
         self.road_input = road_input
-        self._load_factor = 1.0
+        self.load_factor = 1.0  # λ, the factor on every applied load (1: the file's loads)
         nz, nt = self.internal_size, self.tire_index.size
         self.input_size = 2 * n + nz + 2 * nt + 1
         builder = NetworkBuilder(self.input_size)
@@ -64,15 +64,6 @@ class ElementForces:
             [d for e, f in zip(elements, families, strict=True) if f.internal_states for d in f.at_rest(e)]
         )
 
-    @property
-    def load_factor(self) -> float:
-        """λ, the factor on every applied load (1: the file's loads)."""
-        return self._load_factor
-
-    @load_factor.setter
-    def load_factor(self, factor: float) -> None:
-        self._load_factor = factor
-
     def road_under_tires(self, t) -> tuple[np.ndarray, np.ndarray]:
         """Road height [m] and its time rate [m/s] under every tire at time(s) t [s]: shape (tires,) + t.shape."""
         t = np.asarray(t, dtype=float)
@@ -86,7 +77,7 @@ class ElementForces:
         plant_size = x.shape[0] - self.internal_size
         arguments, _ = self.kinematics.evaluate(x[:plant_size])
         heights, rates = self.road_under_tires(np.broadcast_to(np.asarray(t, dtype=float), x.shape[1:]))
-        load = np.full((1,) + x.shape[1:], self._load_factor)
+        load = np.full((1,) + x.shape[1:], self.load_factor)
         return np.concatenate([arguments, x[plant_size:], heights, rates, load])
 
     def evaluate(self, t, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
