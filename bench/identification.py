@@ -14,7 +14,8 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from run import ROOT, merge_figures  # bench/run.py
+
 STUDY = ROOT / "studies/trolleybus_43kmh_rear_damper_identification.yaml"
 
 
@@ -42,10 +43,7 @@ def main() -> None:
         "identification_trolleybus_speedup": serial["wall_s"] / parallel["wall_s"],
         "identification_trolleybus_speedup_speculative": serial["wall_s"] / speculative["wall_s"],
     }
-    path = Path(args.out)
-    merged = {**(json.loads(path.read_text()) if path.exists() else {}), **results}
-    path.write_text(json.dumps(merged, indent=2, sort_keys=True) + "\n")
-    print(json.dumps(results, indent=2, sort_keys=True))
+    merge_figures(Path(args.out), results)
 
 
 if __name__ == "__main__":

@@ -11,11 +11,10 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 from pathlib import Path
 
 import numpy as np
-from run import ROOT
+from run import ROOT, merge_figures
 
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.plan import make_plan
@@ -69,9 +68,7 @@ def main() -> None:
             )
             print(name, rows[-1], flush=True)
         figures[f"integrators_{name}"] = rows  # the first row: the study's own settings
-    path = Path(args.out)
-    results = json.loads(path.read_text()) if path.is_file() else {}
-    path.write_text(json.dumps({**results, **figures}, indent=2, sort_keys=True) + "\n")
+    merge_figures(Path(args.out), figures)
 
 
 if __name__ == "__main__":

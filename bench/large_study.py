@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import psutil
-from run import ROOT, SNAKEMAKE  # bench/run.py: the workflow with the local profile
+from run import ROOT, SNAKEMAKE, merge_figures  # bench/run.py: the workflow with the local profile
 
 CORES = 2
 STUDY = """name: large_sweep
@@ -143,10 +143,7 @@ def main() -> None:
             "large_study_noop_rerun_s": noop_s,
             "large_study_cpu_count": os.cpu_count(),
         }
-    path = Path(args.out)
-    results = json.loads(path.read_text()) if path.is_file() else {}
-    path.write_text(json.dumps({**results, **figures}, indent=2, sort_keys=True) + "\n")
-    print(json.dumps(figures, indent=2))
+    merge_figures(Path(args.out), figures)
 
 
 if __name__ == "__main__":

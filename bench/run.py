@@ -38,6 +38,13 @@ SNAKEMAKE = [
 ]
 
 
+def merge_figures(path: Path, figures: dict) -> None:
+    """Add `figures` to the JSON file `path`, which the other benchmarks write theirs to as well; print them."""
+    results = json.loads(path.read_text()) if path.is_file() else {}
+    path.write_text(json.dumps({**results, **figures}, indent=2, sort_keys=True) + "\n")
+    print(json.dumps(figures, indent=2, sort_keys=True))
+
+
 def best_of(function, repeats: int) -> float:
     """Smallest wall time [s] of `repeats` calls."""
     times = []
@@ -197,10 +204,7 @@ def main() -> None:
         **job_overhead(),
         **noop_rerun(),
     }
-    path = Path(args.out)  # merged: other benchmarks (bench/study_parallelism.py) write theirs to the same file
-    results = {**(json.loads(path.read_text()) if path.exists() else {}), **results}
-    path.write_text(json.dumps(results, indent=2, sort_keys=True) + "\n")
-    print(json.dumps(results, indent=2, sort_keys=True))
+    merge_figures(Path(args.out), results)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import subprocess
 import tempfile
 import time
@@ -16,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 import yaml
-from run import ROOT, SNAKEMAKE  # bench/run.py: the workflow with the local profile
+from run import ROOT, SNAKEMAKE, merge_figures  # bench/run.py: the workflow with the local profile
 
 CORES = 2
 
@@ -81,10 +80,7 @@ def main() -> None:
         figures |= timed_run(sensitivity, "sensitivity_11_cases", "sensitivity.csv", folder)
         sweep = without_checks(ROOT / "studies/platform_empty_beta_speed_sweep.yaml", "sweep_99_cases", folder)
         figures |= timed_run(sweep, "sweep_99_cases", "sweep.csv", folder)
-    path = Path(args.out)
-    results = json.loads(path.read_text()) if path.is_file() else {}
-    path.write_text(json.dumps({**results, **figures}, indent=2, sort_keys=True) + "\n")
-    print(json.dumps(figures, indent=2))
+    merge_figures(Path(args.out), figures)
 
 
 if __name__ == "__main__":
