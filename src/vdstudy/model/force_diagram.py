@@ -126,7 +126,7 @@ def _realised(builder: DiagramBuilder, network: Network, w):
     stack, one = w, w.size() - 1  # every stack begins with w
     for weights, offset in network.layers:
         size = stack.size()
-        passed = np.hstack([np.eye(size), np.zeros((size, 0))])
+        passed = np.eye(size)
         gain = _gain(builder, np.vstack([passed, weights]), np.concatenate([np.zeros(size), offset]), stack, one)
         lower = np.concatenate([np.full(size, -np.inf), np.zeros(offset.size)])
         ramp = builder.AddSystem(Saturation(lower, np.full(lower.size, np.inf)))
