@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from tests.conftest import ROOT, one_dof
-from tests.workflow import SNAKEMAKE
+from tests.workflow import LOCAL, SNAKEMAKE
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.kinds.critical_damping.analysis import critical_damping_table, disagreement, from_free_oscillation
 from vdstudy.plan import make_plan
@@ -66,7 +66,7 @@ def test_the_sweep_says_when_it_does_not_reach_an_aperiodic_case():
 @pytest.mark.slow
 def test_the_workflow_reports_table_2(tmp_path):
     study = ROOT / "tests/fixtures/one_dof_critical_damping.yaml"
-    command = [*SNAKEMAKE, "--cores", "2", "--config", f"studies={study}"]
+    command = [*SNAKEMAKE, *LOCAL, "--config", f"studies={study}"]
     result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stdout + result.stderr
     out = tmp_path / "results/one_dof_critical_damping"

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from tests.conftest import ROOT
-from tests.workflow import SNAKEMAKE
+from tests.workflow import LOCAL, SNAKEMAKE
 
 PLUGIN = ROOT / "tests/fixtures/plugin_kind"
 STUDY = f"""
@@ -54,7 +54,7 @@ def check(study, env) -> subprocess.CompletedProcess:
 def test_a_kind_of_another_package_runs_through_the_workflow(tmp_path, installed):
     (tmp_path / "study.yaml").write_text(STUDY)
     result = subprocess.run(
-        [*SNAKEMAKE, "--cores", "2", "--config", "studies=study.yaml"],
+        [*SNAKEMAKE, *LOCAL, "--config", "studies=study.yaml"],
         cwd=tmp_path,
         capture_output=True,
         text=True,

@@ -52,6 +52,7 @@ def test_an_invalid_study_stops_the_run_before_any_job(tmp_path):
 
 
 def test_a_tiny_study_runs_end_to_end_in_parallel(tmp_path):
+    # without the local profile: every job in a Snakemake process of its own, as a plain `snakemake --cores 2`
     result = run(["--cores", "2", "--config", f"studies={TINY}"], tmp_path)
     assert result.returncode == 0, result.stdout + result.stderr
     out = tmp_path / "results/quarter_car_two_obstacles"
