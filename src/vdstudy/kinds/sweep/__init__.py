@@ -27,6 +27,14 @@ def axis_values(axis, loaded) -> list[tuple[float, float, float]]:
     return [(to_si(v, dimension), to_si(v, dimension) / unit, to_si(v, dimension) / rate) for v in axis.values]
 
 
+def case_axis_value(case: Case, axis, loaded) -> float:
+    """The value of `axis` at `case`, in the axis unit, from the case's speed or group scale factor (rounded to 12
+    significant digits, which the scale factor's round trip through the group's rate does not reach)."""
+    dimension = "speed" if axis.kind == "speed" else "damping"
+    value = case.speed if axis.kind == "speed" else case.scales[axis.group] * group_rate(loaded.vehicle, axis.group)
+    return float(f"{value / unit_scale(axis.unit, dimension):.12g}")
+
+
 def cases(baseline: Case, loaded) -> list[Case]:
     """One case per point of the grid, named from the axis labels and values ('beta17.5-speed40')."""
     axes = loaded.study.sweep.axes

@@ -9,10 +9,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-from vdstudy.kinds.sweep import axis_values
+from vdstudy.kinds.sweep import case_axis_value
 from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
 
@@ -20,13 +19,11 @@ from vdstudy.plan import StudyPlan
 def sweep_table(plan: StudyPlan, results: Path) -> pd.DataFrame:
     """sweep.csv of a sweep study from its cases' records and metrics.csv."""
     settings = plan.loaded.study.sweep
-    shown = [[v for _, v, _ in axis_values(axis, plan.loaded)] for axis in settings.axes]
     metrics = read_metrics(results).set_index(["case", "metric", "window"])["value"]
     main = [c for c in plan.cases if c.check is None]
     rows = []
-    for index, case in enumerate(main):
-        point = np.unravel_index(index, [len(values) for values in shown])
-        row = {"case": case.name, **{a.label: shown[k][point[k]] for k, a in enumerate(settings.axes)}}
+    for case in main:
+        row = {"case": case.name, **{a.label: case_axis_value(case, a, plan.loaded) for a in settings.axes}}
         record = json.loads((results / "cases" / f"{case.name}.json").read_text())
         row["status"] = record["status"]
         if record["status"] == "complete":
