@@ -1,4 +1,5 @@
-"""Kind `sensitivity`: one-at-a-time relative sensitivities of every extreme (Polach & Hajžman 2008, eq. 5).
+"""Kind `sensitivity`: one-at-a-time relative sensitivities of every extreme and metric (Polach & Hajžman 2008,
+eq. 5).
 
 Cases: the baseline, then every parameter group scaled by 1 + step (and 1 − step for central differences), and
 the step study's steps; analysis: sensitivity.csv (kinds/sensitivity/analysis.py).
@@ -19,7 +20,6 @@ from vdstudy.schema.checks import (
     check_parameter_groups,
 )
 from vdstudy.schema.errors import InputError
-from vdstudy.schema.vehicle import channel_dimension
 
 
 def perturbation_name(parameter: str, relative_step: float) -> str:
@@ -49,7 +49,7 @@ def cases(baseline: Case, loaded) -> list[Case]:
 
 
 def check(path: Path, loaded):
-    """Parameters, channels and near_zero of a sensitivity block must fit the vehicle."""
+    """Parameters and channels of a sensitivity block must fit the vehicle."""
     settings, vehicle = loaded.study.sensitivity, loaded.vehicle
     check_parameter_groups(path, loaded, settings.parameters, "sensitivity.parameters")
     groups = {g.name for g in vehicle.parameter_groups}
@@ -65,18 +65,12 @@ def check(path: Path, loaded):
             key = f"sensitivity.findings[{k}].{side}.channels"
             check_monitored(path, loaded, selection.channels, key, listed=True)
     check_channel_groups(path, "sensitivity", settings.groups, loaded)
-    for name in loaded.channels:
-        if channel_dimension(vehicle.channel(name), vehicle) != "length":
-            raise InputError(
-                f"{path}: sensitivity.near_zero: is a length, but channel {name!r} is not a length; monitor only "
-                "deflections and displacements in a sensitivity study"
-            )
     return check_extremes_reference(path, loaded)
 
 
 KIND = StudyKind(
     name="sensitivity",
-    description="relative sensitivities of every extreme to parameter groups (one at a time)",
+    description="relative sensitivities of every extreme and metric to parameter groups (one at a time)",
     settings=Sensitivity,
     check=check,
     cases=cases,

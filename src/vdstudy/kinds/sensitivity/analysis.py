@@ -1,8 +1,11 @@
-"""Relative sensitivities of every monitored extreme to every parameter (Polach & Hajžman 2008, eq. 5).
+"""Relative sensitivities of every per-case metric to every parameter (Polach & Hajžman 2008, eq. 5).
 
 S_j = (y(p0 + Δp_j) − y(p0)) / Δp_j · p_j0 / y(p0). A parameter is a scaling of whole characteristics, so
 Δp_j / p_j0 is the relative step r and S_j = (y(+r) − y0) / (r · y0); central differences use
-(y(+r) − y(−r)) / (2 r · y0). Extremes whose baseline is within `near_zero` of zero are flagged, not divided.
+(y(+r) − y(−r)) / (2 r · y0). y is any row of metrics.csv: the extremes of every monitored channel in every
+window (metrics `min` and `max`, the paper's figures) and the study's own metrics (e.g. K_dv). Values whose
+baseline is within `near_zero` of zero (a length; for metrics in other units: exactly zero) are flagged, not
+divided.
 """
 
 from __future__ import annotations
@@ -12,17 +15,17 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vdstudy.analysis.extremes import read_extremes
 from vdstudy.analysis.findings import verdict
 from vdstudy.kinds.sensitivity import perturbation_name
+from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
-from vdstudy.units import unit_scale
+from vdstudy.units import UnitError, unit_scale
 
 COLUMNS = [
     "parameter",
+    "metric",
     "channel",
     "window",
-    "extreme",
     "unit",
     "baseline",
     "perturbed",
@@ -33,36 +36,35 @@ COLUMNS = [
     "flagged",
     "note",
 ]
-EXTREMES = ("min", "max")
-
-
-def _tidy(extremes: pd.DataFrame) -> pd.DataFrame:
-    """extremes.csv → one row per (case, channel, window, extreme) with its value."""
-    long = extremes.melt(
-        id_vars=["case", "channel", "window", "unit"], value_vars=list(EXTREMES), var_name="extreme", value_name="value"
-    )
-    return long.set_index(["case", "channel", "window", "extreme"])
+EXTREMES = ("min", "max")  # the metrics of the paper's figures: compression and rebound extremes
 
 
 def sensitivity_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
-    """sensitivity.csv from the study's extremes.csv."""
-    return sensitivities(plan, read_extremes(results))
+    """sensitivity.csv from the study's metrics.csv."""
+    return sensitivities(plan, read_metrics(results))
 
 
-def sensitivities(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
-    """The sensitivity table of a sensitivity study, main step first, then the step study's other steps.
+def near_zero_in(unit: str, near_zero: float) -> float:
+    """The near-zero threshold `near_zero` [m] in `unit`; 0 for a unit that is not a length."""
+    try:
+        return near_zero / unit_scale(unit, "length")
+    except UnitError:
+        return 0.0
 
-    Extreme values are in their channel's unit; near_zero [m] is converted to it.
-    """
+
+def sensitivities(plan: StudyPlan, metrics: pd.DataFrame) -> pd.DataFrame:
+    """The sensitivity table of a sensitivity study from its metrics table (vdstudy.metrics.table), main step
+    first, then the step study's other steps; rows in the baseline's metric order. Values are in each metric's
+    unit."""
     settings = plan.loaded.study.sensitivity
-    values = _tidy(extremes)
+    values = metrics.set_index(["case", "metric", "channel", "window"])
     cases = set(values.index.get_level_values("case"))
     if "baseline" not in cases:
         return pd.DataFrame(columns=COLUMNS)  # nothing to compare with; the report lists the failed baseline
-    order = values.loc["baseline"].index  # the study's channel order within windows (before sorting)
+    order = values.loc["baseline"].index  # the metrics table's order (before sorting)
     values = values.sort_index()
     baseline = values.loc["baseline"]
-    near_zero = settings.near_zero / baseline["unit"].map(lambda unit: unit_scale(unit, "length"))
+    threshold = baseline["unit"].map(lambda unit: near_zero_in(unit, settings.near_zero))
     pairs = [(p, settings.relative_step) for p in settings.parameters]
     if settings.step_study is not None:
         pairs += [(settings.step_study.parameter, s) for s in settings.step_study.steps]
@@ -79,7 +81,7 @@ def sensitivities(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
         else:
             plus = values.loc[needed[0], "value"]
             minus = values.loc[needed[1], "value"] if len(needed) == 2 else None
-        flagged = y0.abs() < near_zero
+        flagged = (y0.abs() < threshold) | (y0 == 0)
         difference = (plus - minus) / 2 if minus is not None else plus - y0
         sensitivity = (difference / (step * y0)).where(~flagged)
         frame = (
@@ -104,6 +106,11 @@ def sensitivities(plan: StudyPlan, extremes: pd.DataFrame) -> pd.DataFrame:
     return pd.concat(rows, ignore_index=True)[COLUMNS]
 
 
+def extremes_only(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of the extremes (metrics min and max)."""
+    return table[table["metric"].isin(EXTREMES)].reset_index(drop=True)
+
+
 def main_step(table: pd.DataFrame, plan: StudyPlan) -> pd.DataFrame:
     """The rows of the study's own relative step (without the step study's extra steps)."""
     settings = plan.loaded.study.sensitivity
@@ -113,18 +120,17 @@ def main_step(table: pd.DataFrame, plan: StudyPlan) -> pd.DataFrame:
 
 
 def mean_absolute(table: pd.DataFrame, parameters, channels=(), extremes=()) -> float:
-    """Mean |S| over the selected rows (flagged rows excluded)."""
-    rows = table[table["parameter"].isin(parameters)]
+    """Mean |S| over the selected rows of the extremes (flagged rows excluded)."""
+    rows = table[table["parameter"].isin(parameters) & table["metric"].isin(extremes or EXTREMES)]
     if channels:
         rows = rows[rows["channel"].isin(channels)]
-    if extremes:
-        rows = rows[rows["extreme"].isin(extremes)]
     return float(rows["relative_sensitivity"].abs().mean())
 
 
 def ranking(table: pd.DataFrame, channels=()) -> pd.Series:
-    """Parameters by mean |S| over the selected channels, largest first."""
-    rows = table[table["channel"].isin(channels)] if channels else table
+    """Parameters by mean |S| over the extremes of the selected channels, largest first."""
+    rows = extremes_only(table)
+    rows = rows[rows["channel"].isin(channels)] if channels else rows
     return (
         rows.groupby("parameter")["relative_sensitivity"].apply(lambda s: s.abs().mean()).sort_values(ascending=False)
     )

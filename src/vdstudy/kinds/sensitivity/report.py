@@ -1,4 +1,5 @@
-"""Report sections of a sensitivity study: the paper's Figs 6-7 as bar charts, tables, ranking, findings."""
+"""Report sections of a sensitivity study: the paper's Figs 6-7 as bar charts, tables, ranking, findings (of the
+extremes), and a table of the study's own metrics."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import pandas as pd
 from markupsafe import Markup
 from matplotlib.figure import Figure
 
-from vdstudy.kinds.sensitivity.analysis import check_findings, main_step, ranking
+from vdstudy.kinds.sensitivity.analysis import check_findings, extremes_only, main_step, ranking
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, baseline_sections, inline_svg
 from vdstudy.report.tables import window_label
@@ -29,7 +30,7 @@ def bar_chart(
     width = 0.8 / len(parameters)
     x = np.arange(len(groups))
     for ax, channel in zip(axes, channels, strict=True):
-        rows = table[table["channel"] == channel].set_index(["parameter", "window", "extreme"])["relative_sensitivity"]
+        rows = table[table["channel"] == channel].set_index(["parameter", "window", "metric"])["relative_sensitivity"]
         for k, parameter in enumerate(parameters):
             values = [rows.get((parameter, w, e), np.nan) for w, e in groups]
             ax.bar(x + (k - (len(parameters) - 1) / 2) * width, values, width, label=parameter, color=colours[k])
@@ -58,7 +59,7 @@ def values_table_html(table: pd.DataFrame, labels: Mapping[str, str], parameters
     frame = table.assign(
         spring=table["channel"].map(lambda c: labels.get(c, c)),
         obstacle=table["window"].map(window_label),
-        extreme=table["extreme"].map(EXTREME_LABEL),
+        extreme=table["metric"].map(EXTREME_LABEL),
     )
     pivot = frame.pivot_table(
         index=["spring", "obstacle", "extreme"],
@@ -79,7 +80,7 @@ def step_study_rows(table: pd.DataFrame, parameter: str, labels: Mapping[str, st
     """S of one parameter for each of its steps, per extreme, with the spread between steps."""
     rows = table[table["parameter"] == parameter]
     pivot = rows.pivot_table(
-        index=["channel", "window", "extreme"], columns="relative_step", values="relative_sensitivity", sort=False
+        index=["channel", "window", "metric"], columns="relative_step", values="relative_sensitivity", sort=False
     )
     out = []
     for (channel, window, extreme), values in pivot.iterrows():
@@ -91,6 +92,30 @@ def step_study_rows(table: pd.DataFrame, parameter: str, labels: Mapping[str, st
             }
         )
     return out
+
+
+def metrics_table_html(table: pd.DataFrame, labels: Mapping[str, str], parameters: Sequence[str]) -> str | None:
+    """Relative sensitivities of the study's own metrics (not the extremes): rows (metric, channel, window), one
+    column per parameter; None if the study has none."""
+    rows = table[~table["metric"].isin(EXTREME_LABEL)]
+    if rows.empty:
+        return None
+    frame = rows.assign(
+        channel=rows["channel"].map(lambda c: labels.get(c, c)), window=rows["window"].map(window_label)
+    )
+    pivot = frame.pivot_table(
+        index=["metric", "channel", "window"],
+        columns="parameter",
+        values="relative_sensitivity",
+        sort=False,
+        dropna=False,
+    )[list(parameters)]
+    return (
+        pivot.style.format("{:+.3f}", na_rep="—")
+        .set_caption("Relative sensitivities S [-] of the study's metrics (channel: where the baseline's value is)")
+        .set_table_attributes('class="data sensitivity"')
+        .to_html()
+    )
 
 
 def summary_sentences(table: pd.DataFrame, axle_channels: Mapping[str, Sequence[str]]) -> list[str]:
@@ -112,8 +137,9 @@ def sensitivity_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
     settings = plan.loaded.study.sensitivity
     channels = [plan.loaded.vehicle.channel(n) for n in plan.loaded.channels]
     labels = {c.name: c.label or c.name for c in channels}
-    main = main_step(table, plan)
-    if main.empty:  # the baseline failed: nothing to differentiate (the Cases section says why)
+    everything = main_step(table, plan)
+    main = extremes_only(everything)
+    if everything.empty:  # the baseline failed: nothing to differentiate (the Cases section says why)
         return {"settings": settings, "missing": True}
     parameters = list(settings.parameters)
     axles = {g.title: list(g.channels) for g in settings.groups} or {"All channels": list(labels)}
@@ -130,6 +156,7 @@ def sensitivity_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
         "missing": False,
         "figures": figures,
         "values_table": Markup(values_table_html(main, labels, parameters)),
+        "metrics_table": Markup(metrics_table_html(everything, labels, parameters) or ""),
         "rankings": rankings,
         "summary": summary_sentences(main, axles),
         "findings": check_findings(main, settings.findings),
@@ -138,7 +165,7 @@ def sensitivity_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
             {
                 "parameter": step.parameter,
                 "steps": sorted(step.steps),
-                "rows": step_study_rows(table, step.parameter, labels),
+                "rows": step_study_rows(extremes_only(table), step.parameter, labels),
             }
             if step is not None
             else None

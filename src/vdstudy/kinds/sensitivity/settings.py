@@ -50,7 +50,10 @@ class Sensitivity(Strict):
     parameters: tuple[str, ...] = Field(min_length=1, description="parameter groups of the vehicle file")
     relative_step: float = Field(default=0.1, gt=0, lt=1)
     scheme: Literal["forward", "central"] = "forward"
-    near_zero: Length = Field(default=0.001, description="baselines |y| below this are flagged, not divided")
+    near_zero: Length = Field(
+        default=0.001,
+        description="baselines |y| below this are flagged, not divided (length channels; other quantities: where 0)",
+    )
     step_study: StepStudy | None = None
     findings: tuple[Finding, ...] = ()
     groups: tuple[ChannelGroup, ...] = Field(default=(), description="report figures; default: all channels in one")
