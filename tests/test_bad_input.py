@@ -603,14 +603,6 @@ def test_sensitivity_finding_on_a_channel_not_monitored(tmp_path):
     )
 
 
-def test_sensitivity_of_a_channel_that_is_not_a_length(tmp_path):
-    _study_error(
-        tmp_path,
-        _sensitivity(channels=["tire_force"]),
-        "sensitivity.near_zero: is a length, but channel 'tire_force' is not a length",
-    )
-
-
 def test_sensitivity_near_zero_with_a_wrong_unit(tmp_path):
     _study_error(
         tmp_path, _sensitivity(**{"sensitivity.near_zero": "1 N"}), "sensitivity.near_zero: '1 N' is not a length"

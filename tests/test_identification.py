@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, one_dof
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.cases import Case
 from vdstudy.kinds.identification.fit import estimate_statistics
@@ -302,3 +303,69 @@ def test_trolleybus_rebound_fit_improves_the_held_out_obstacle(tmp_path):
     parameters = pd.read_csv(tmp_path / "identification.csv").set_index("parameter")
     assert (parameters["identified"] < 1.0).all()  # less steep rebound, front and rear
     assert (targets["identified_tight"] - targets["identified"]).abs().max() < 0.1  # mm: above the numerical noise
+
+
+MASS, STIFFNESS, ZETA = 100.0, 40e3, 0.3  # the 1-DOF oscillator of tests/fixtures, the damping ratio "measured"
+KDV_TARGET = {"column": "K_dv", "unit": "-", "metric": "kdv"}
+
+
+def kdv_identification_study(write_yaml, tmp_path, target: dict = KDV_TARGET) -> Path:
+    """The 1-DOF oscillator (1000 N s/m) released from 20 mm, its damping fitted to the K_dv of its spring force
+    at ζ = 0.3: K_dv = 1 + D, D = exp(−π ζ / sqrt(1 − ζ²)) the first undershoot ratio (bench.csv)."""
+    vehicle = one_dof(write_yaml, damping="1000 N s/m", groups=("k", "c"), channel="deflection")
+    data = yaml.safe_load(vehicle.read_text())
+    data["channels"].append({"name": "spring_force", "kind": "element_force", "element": "spring", "unit": "N"})
+    vehicle.write_text(yaml.safe_dump(data, sort_keys=False))
+    kdv = 1 + np.exp(-np.pi * ZETA / np.sqrt(1 - ZETA**2))
+    (tmp_path / "bench.csv").write_text(f"run,K_dv\n1,{kdv}\n")
+    return write_yaml(
+        "identify_kdv.yaml",
+        {
+            "title": "damping from K_dv",
+            "kind": "identification",
+            "vehicle": str(vehicle),
+            "excitation": {
+                "kind": "initial_offset",
+                "offsets": [{"joint": "guide", "offset": "20 mm"}],
+                "duration": "0.3 s",
+            },
+            "solver": {"accuracy": 1e-8, "max_step": "1 ms", "output_step": "0.02 ms"},
+            "verify_kinematics": False,
+            "metrics": [{"name": "kdv", "kind": "dynamic_coefficient", "channels": ["spring_force"]}],
+            "identification": {
+                "tolerance": 1e-8,
+                "stages": [
+                    {
+                        "name": "damper",
+                        "parameters": [{"name": "c", "group": "c", "lower": 0.5, "upper": 2.0}],
+                        "targets": {"file": "bench.csv", "layout": "columns", "rows": {"run": 1}, "columns": [target]},
+                    }
+                ],
+            },
+        },
+    )
+
+
+def test_a_damping_is_identified_from_a_measured_dynamic_coefficient(write_yaml, tmp_path):
+    identify(kdv_identification_study(write_yaml, tmp_path), tmp_path / "results", workers=2)
+    result = pd.read_csv(tmp_path / "results/identification.csv").set_index("group")
+    expected = 2 * ZETA * np.sqrt(STIFFNESS * MASS) / 1000.0  # the factor on 1000 N s/m
+    assert result.loc["c", "identified"] == pytest.approx(expected, rel=1e-4)  # measured: 1e-7
+    targets = pd.read_csv(tmp_path / "results/identification_targets.csv")
+    assert targets.loc[0, "metric"] == "kdv" and targets.loc[0, "measured"] == pytest.approx(1.3723261, rel=1e-7)
+
+
+@pytest.mark.parametrize(
+    ("target", "message"),
+    [
+        ({**KDV_TARGET, "metric": "kd"}, "columns[0].metric: 'kd' is not one of the study's metrics ['kdv']"),
+        ({**KDV_TARGET, "unit": "mm"}, "columns[0].unit: 'mm' does not fit metric 'kdv', a ratio"),
+        ({**KDV_TARGET, "channel": "spring_force"}, "a metric target takes no channel, extreme or load"),
+        ({"column": "K_dv", "unit": "-"}, "give a channel and its extreme (min or max), or a metric of the study"),
+    ],
+)
+def test_bad_metric_targets_name_file_and_key(write_yaml, tmp_path, target, message):
+    study = kdv_identification_study(write_yaml, tmp_path, target)
+    with pytest.raises(InputError) as error:
+        make_plan(study)
+    assert str(study) in str(error.value) and message in str(error.value)

@@ -25,7 +25,8 @@ OUTPUTS = (
 
 
 def check(path: Path, loaded):
-    """Stage variants exist, parameters scale parameter groups of them, target files and channels exist."""
+    """Stage variants exist, parameters scale parameter groups of them, target files, channels and metrics
+    exist."""
     stages = loaded.study.identification.stages
     for k, stage in enumerate(stages):
         key = f"identification.stages[{k}]"
@@ -51,9 +52,13 @@ def check(path: Path, loaded):
         file = path.parent / stage.targets.file
         if not file.is_file():
             raise InputError(f"{path}: {key}.targets.file: {str(file)!r} does not exist")
+        metrics = {m.name: m for m in loaded.study.metrics}
         for i, column in enumerate(stage.targets.columns):
-            if column.channel not in loaded.channels:
-                raise InputError(f"{path}: {key}.targets.columns[{i}].channel: {column.channel!r} is not monitored")
+            where = f"{path}: {key}.targets.columns[{i}]"
+            if column.metric is not None and column.metric not in metrics:
+                raise InputError(f"{where}.metric: {column.metric!r} is not one of the study's metrics {list(metrics)}")
+            if column.channel is not None and column.channel not in loaded.channels:
+                raise InputError(f"{where}.channel: {column.channel!r} is not monitored")
     return loaded
 
 

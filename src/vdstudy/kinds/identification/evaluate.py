@@ -1,7 +1,8 @@
 """Objective evaluations of an identification stage: cases simulated in a process pool, cached on disk.
 
-An evaluation is one simulated case at one set of factors; its extremes are cached under the case's inputs
-hash (its fingerprint and the vehicle files), so an interrupted or repeated fit replays what it has done.
+An evaluation is one simulated case at one set of factors; its metrics (the extremes and the study's metrics)
+are cached under the case's inputs hash (its fingerprint and the vehicle files), so an interrupted or repeated
+fit replays what it has done.
 """
 
 from __future__ import annotations
@@ -34,17 +35,21 @@ def _plan(study_path: str) -> StudyPlan:
     return make_plan(study_path)
 
 
-def simulate_extremes(study_path: str, case: Case) -> tuple[str, float]:
-    """Run one case in a worker process; its extremes as CSV text and the wall time [s] (picklable)."""
+def simulate_metrics(study_path: str, case: Case) -> tuple[str, float]:
+    """Run one case in a worker process; its metrics table (extremes and the study's metrics) as CSV text and
+    the wall time [s] (picklable)."""
     from vdstudy.analysis.extremes import case_extremes
+    from vdstudy.metrics.table import case_metrics
     from vdstudy.simulate import run_case
 
     start = time.perf_counter()
+    plan = _plan(study_path)
     try:
-        histories, record = run_case(_plan(study_path), case)
+        histories, record = run_case(plan, case)
     except (ArithmeticError, RuntimeError) as exc:  # numerical failures (Drake, statics, NaN state)
         raise EvaluationError(f"case with scales {case.scales} failed: {exc}") from None
-    return case_extremes(histories, record).to_csv(index=False), time.perf_counter() - start
+    metrics = case_metrics(histories, record, plan.loaded.study.metrics, case_extremes(histories, record))
+    return metrics.to_csv(index=False), time.perf_counter() - start
 
 
 def scale_key(parameter) -> str:
@@ -81,15 +86,14 @@ class StageEvaluator:
     def values(self, factor_sets: list[np.ndarray], purpose: str, accuracy: float | None = None) -> list[np.ndarray]:
         """Model values (target units) at each factor set; the uncached ones are simulated in parallel."""
         cases = [self.case(factors, accuracy) for factors in factor_sets]
-        files = [self.cache / f"{self.plan.inputs_hash(case)}.json" for case in cases]
+        files = [self.cache / f"{self.plan.inputs_hash(case)}.metrics.json" for case in cases]
         missing = [(case, file) for case, file in zip(cases, files, strict=True) if not file.is_file()]
         futures = [
-            (case, file, self.pool.submit(simulate_extremes, str(self.plan.loaded.path), case))
-            for case, file in missing
+            (case, file, self.pool.submit(simulate_metrics, str(self.plan.loaded.path), case)) for case, file in missing
         ]
         for case, file, future in futures:
-            extremes, wall = future.result()
-            entry = {"case": case.scales, "accuracy": case.accuracy, "extremes": extremes, "wall_s": wall}
+            metrics, wall = future.result()
+            entry = {"case": case.scales, "accuracy": case.accuracy, "metrics": metrics, "wall_s": wall}
             atomic_write(file, lambda p, entry=entry: p.write_text(json.dumps(entry)))
         simulated = {file for _, file in missing}
         out = []
@@ -99,5 +103,5 @@ class StageEvaluator:
             self.log.append(
                 {"purpose": purpose, "scales": case.scales, "wall_s": entry["wall_s"], "cached": file not in simulated}
             )
-            out.append(model_values(self.targets, pd.read_csv(io.StringIO(entry["extremes"])), vehicle))
+            out.append(model_values(self.targets, pd.read_csv(io.StringIO(entry["metrics"])), vehicle))
         return out

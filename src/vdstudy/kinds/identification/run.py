@@ -24,7 +24,7 @@ from vdstudy.plan import make_plan
 COLUMNS = {
     "parameters": ["stage", "parameter", "group", "part", "initial", "identified", "lower", "upper", "std_error"]
     + ["ci_low", "ci_high", "at_bound"],
-    "targets": ["stage", "target", "set", "channel", "window", "extreme", "column", "unit", "measured", "initial"]
+    "targets": ["stage", "target", "set", "channel", "window", "metric", "column", "unit", "measured", "initial"]
     + ["identified", "identified_tight", "difference_initial", "difference_identified"],
     "history": ["stage", "evaluation", "cost", "best_cost", "parameter", "factor"],
     "correlation": ["stage", "parameter", "other", "correlation"],

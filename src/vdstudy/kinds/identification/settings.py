@@ -42,18 +42,34 @@ class LoadColumn(Strict):
 
 
 class TargetColumn(Strict):
-    """A column of the target table matched by a channel's extreme in a window.
+    """A column of the target table matched by a channel's extreme in a window, or by a metric of the study.
 
-    With `load`, the model value is load / extreme (a stiffness, e.g. moment / rotation), else the extreme.
+    With `load`, the model value is load / extreme (a stiffness, e.g. moment / rotation), else the extreme. With
+    `metric` instead of `channel` and `extreme`, the model value is that metric of the study (its `metrics:`,
+    e.g. K_dv) in the window.
     """
 
     column: str
-    unit: str = Field(description="unit of the column's values, e.g. 'mm' or 'kN m/rad'")
+    unit: str = Field(description="unit of the column's values, e.g. 'mm', 'kN m/rad' or '-' (a ratio)")
     label: str | None = Field(default=None, description="heading in the report (default: the column name)")
-    channel: str
-    extreme: Literal["min", "max"]
+    channel: str | None = Field(default=None, description="with `extreme`: the channel")
+    extreme: Literal["min", "max"] | None = None
+    metric: str | None = Field(default=None, description="instead of channel and extreme: a metric of the study")
     window: str | None = Field(default=None, description="default: the case's only window")
     load: LoadColumn | None = None
+
+    @model_validator(mode="after")
+    def _what(self):
+        if self.metric is None and (self.channel is None or self.extreme is None):
+            raise ValueError("give a channel and its extreme (min or max), or a metric of the study")
+        if self.metric is not None and (self.channel is not None or self.extreme is not None or self.load):
+            raise ValueError("a metric target takes no channel, extreme or load")
+        return self
+
+    @property
+    def quantity(self) -> str:
+        """What the model value is: the extreme (min, max) or the metric's name."""
+        return self.metric or self.extreme
 
 
 class TargetSelection(Strict):

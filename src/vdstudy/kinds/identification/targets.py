@@ -13,13 +13,17 @@ from vdstudy.schema.errors import InputError
 from vdstudy.schema.vehicle import Vehicle, channel_dimension
 from vdstudy.units import DIMENSIONS, REGISTRY, UnitError, si_factor, unit_scale
 
-COLUMNS = ["target", "set", "channel", "window", "extreme", "column", "unit", "measured", "to_target", "load"]
+# `metric`: min or max (the channel's extreme), or the name of a metric of the study (channel empty)
+EXTREMES = ("min", "max")
+RATIO = "-"  # the unit of a ratio metric in metrics.csv
+COLUMNS = ["target", "set", "channel", "window", "metric", "column", "unit", "measured", "to_target", "load"]
 
 
 def read_targets(study_path: Path, key: str, stage: Stage, vehicle: Vehicle, windows: list[str]) -> pd.DataFrame:
-    """One row per target of the stage: what the model value is (channel, window, extreme, optional load [SI]),
-    the measured value in `unit`, the factor from the channel's (or load / channel's) SI value to `unit`, and
-    its set ('fit' or 'validate'). Raises InputError naming the file and key for anything that does not fit."""
+    """One row per target of the stage: what the model value is (channel, window, metric: the extreme or a
+    metric of the study, optional load [SI]), the measured value in `unit`, the factor from the model value (the
+    channel's SI value, load / it, or the metric's value) to `unit`, and its set ('fit' or 'validate'). Raises
+    InputError naming the file and key for anything that does not fit."""
     targets = stage.targets
     file = study_path.parent / targets.file
     try:
@@ -50,7 +54,7 @@ def _selected(frame: pd.DataFrame, selection: TargetSelection) -> pd.Series:
     for field, column in (
         ("windows", "window"),
         ("channels", "channel"),
-        ("extremes", "extreme"),
+        ("extremes", "metric"),
         ("columns", "column"),
     ):
         values = getattr(selection, field)
@@ -74,7 +78,7 @@ def _extremes_targets(table, file, where, targets, vehicle, windows) -> list[dic
             "target": f"{cell.window}.{cell.channel}.{cell.extreme}",
             "channel": cell.channel,
             "window": cell.window,
-            "extreme": cell.extreme,
+            "metric": cell.extreme,
             "column": cell.channel,
             "unit": targets.unit,
             "measured": float(cell.measured),
@@ -102,16 +106,21 @@ def _column_targets(table, file, where, targets, vehicle, windows) -> list[dict]
             if column not in table.columns:
                 raise InputError(f"{key}: {file} has no column {column!r} (it has {list(table.columns)})")
         load = _load_si(key, spec, row) if spec.load else np.nan
+        to_target = (
+            _metric_conversion(key + ".unit", spec.unit, spec.metric)
+            if spec.metric
+            else _conversion(key + ".unit", spec.unit, vehicle, spec.channel, spec.load)
+        )
         rows.append(
             {
                 "target": spec.column,
-                "channel": spec.channel,
+                "channel": spec.channel or "",
                 "window": spec.window or (windows[0] if len(windows) == 1 else ""),
-                "extreme": spec.extreme,
+                "metric": spec.quantity,
                 "column": spec.column,
                 "unit": spec.unit,
                 "measured": float(row[spec.column]),
-                "to_target": _conversion(key + ".unit", spec.unit, vehicle, spec.channel, spec.load),
+                "to_target": to_target,
                 "load": load,
             }
         )
@@ -145,15 +154,32 @@ def _conversion(key: str, unit: str, vehicle: Vehicle, channel: str, load) -> fl
     return 1.0 / si_factor(unit)
 
 
-def model_values(targets: pd.DataFrame, extremes: pd.DataFrame, vehicle: Vehicle) -> np.ndarray:
-    """The model's value of every target (in the target's unit) from one case's extremes table."""
-    table = extremes.set_index(["window", "channel"])
+def _metric_conversion(key: str, unit: str, metric: str) -> float:
+    """Factor from a ratio metric's value to `unit`: '-' or a dimensionless unit (e.g. 'percent')."""
+    if unit == RATIO:
+        return 1.0
+    try:
+        if not REGISTRY.Quantity(1.0, unit).dimensionless:
+            raise UnitError(f"{unit!r} does not fit metric {metric!r}, a ratio ('-' or e.g. 'percent' expected)")
+        return 1.0 / si_factor(unit)
+    except UnitError as exc:
+        raise InputError(f"{key}: {exc}") from None
+    except Exception as exc:  # pint's parse errors
+        raise InputError(f"{key}: cannot parse the unit {unit!r} ({exc})") from None
+
+
+def model_values(targets: pd.DataFrame, metrics: pd.DataFrame, vehicle: Vehicle) -> np.ndarray:
+    """The model's value of every target (in the target's unit) from one case's metrics table
+    (vdstudy.metrics.table.case_metrics: its extremes, then the study's metrics)."""
+    extremes = metrics.set_index(["metric", "window", "channel"])
+    others = metrics.drop_duplicates(["metric", "window"]).set_index(["metric", "window"])
     values = []
     for target in targets.itertuples():
-        row = table.loc[(target.window, target.channel)]
-        channel_si = row[target.extreme] * unit_scale(
-            row["unit"], channel_dimension(vehicle.channel(target.channel), vehicle)
-        )
+        if target.metric not in EXTREMES:
+            values.append(others.loc[(target.metric, target.window), "value"] * target.to_target)
+            continue
+        row = extremes.loc[(target.metric, target.window, target.channel)]
+        channel_si = row["value"] * unit_scale(row["unit"], channel_dimension(vehicle.channel(target.channel), vehicle))
         model_si = target.load / channel_si if np.isfinite(target.load) else channel_si
         values.append(model_si * target.to_target)
     return np.array(values)
