@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from tests.conftest import ROOT
-from vdstudy.analysis.modal import state_matrix
 from vdstudy.kinds.critical_damping.analysis import from_eigenvalues
+from vdstudy.model.linearization import state_matrix
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.scaling import scaled_vehicle, total_damping

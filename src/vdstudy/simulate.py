@@ -18,6 +18,7 @@ from vdstudy.files import atomic_write
 from vdstudy.loading import LoadedStudy
 from vdstudy.model import plausibility
 from vdstudy.model.channels import channel_values, tire_lift_off
+from vdstudy.model.stable_step import stable_max_step
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan
@@ -73,7 +74,8 @@ def integrate(
     output_step: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
     """Integrate from state x0 for `duration` [s]; states sampled every `output_step` [s] (default the solver's)
-    from dense output."""
+    from dense output. An error-controlled explicit integrator's largest step is capped at
+    `vdstudy.model.stable_step.stable_max_step` when that is below the solver's max_step."""
     simulator = Simulator(system.diagram)
     simulator.get_mutable_context().SetContinuousState(x0)
     accuracy = accuracy or solver.accuracy
@@ -82,8 +84,9 @@ def integrate(
             simulator, solver.integrator, solver.max_step * accuracy / solver.accuracy
         )
         integrator.set_fixed_step_mode(True)
-    else:
-        integrator = ResetIntegratorFromFlags(simulator, solver.integrator, solver.max_step)
+    else:  # the largest step stays below the explicit method's stability bound of the fastest mode
+        max_step = min(solver.max_step, stable_max_step(system, x0, solver.integrator))
+        integrator = ResetIntegratorFromFlags(simulator, solver.integrator, max_step)
         integrator.set_target_accuracy(accuracy)
     simulator.Initialize()
     integrator.StartDenseIntegration()
@@ -97,6 +100,7 @@ def integrate(
     statistics = {
         "steps": integrator.get_num_steps_taken(),
         "derivative_evaluations": integrator.get_num_derivative_evaluations(),
+        "largest_step_s": integrator.get_largest_step_size_taken(),
     }
     return times, trajectory.vector_values(times), statistics
 

@@ -19,10 +19,10 @@ import numpy as np
 import pandas as pd
 
 from vdstudy.analysis.extremes import read_extremes
-from vdstudy.analysis.modal import state_matrix
 from vdstudy.kinds.critical_damping import case_name
 from vdstudy.model.channels import channel_measure
 from vdstudy.model.kinematics import KINEMATICS
+from vdstudy.model.linearization import state_matrix
 from vdstudy.model.statics import StaticEquilibriumError, solve_static_equilibrium
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan
