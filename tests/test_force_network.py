@@ -9,7 +9,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import PassThrough
 
 from vdstudy.excitations import road_of
-from vdstudy.model.families import TIRE_CONTACT_STIFFNESS_FACTOR
+from vdstudy.model.families.tire import TIRE_CONTACT_STIFFNESS_FACTOR
 from vdstudy.model.force_diagram import _realised
 from vdstudy.model.forces import tire_lookup
 from vdstudy.model.network import NetworkBuilder, ramp_form
