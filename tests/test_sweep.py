@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from tests.conftest import ROOT
 from vdstudy.excitations import road_of
@@ -89,6 +90,20 @@ def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_
         assert table.loc[f"c{c:g}-speed72", "kdv"] > table.loc[f"c{c:g}-speed36", "kdv"]
     rational = rational_range(table.reset_index(), plan)
     assert rational["axis"] == "c" and rational["low"] <= rational["best"] <= rational["high"]
+
+
+def test_the_accuracy_checks_are_at_the_corners_of_the_grid(write_yaml):
+    study = sweep_study(write_yaml)
+    data = yaml.safe_load(study.read_text())
+    data["verify_accuracy"] = True
+    # out of order: the corners are each axis' smallest and largest values, not its first and last listed
+    data["sweep"]["axes"][0]["values"] = ["1.2 kN s/m", "0.6 kN s/m", "2.4 kN s/m"]
+    study.write_text(yaml.safe_dump(data))
+    plan = make_plan(study)
+    checks = [c for c in plan.cases if c.check is not None]
+    assert [c.check_of for c in checks] == ["c0.6-speed36", "c0.6-speed72", "c2.4-speed36", "c2.4-speed72"]
+    assert all(c.check == "accuracy" and c.name == c.check_of + "-tight" for c in checks)
+    assert plan.cases[0].name == "c1.2-speed36" and len(plan.cases) == 6 + 4
 
 
 def test_the_random_track_fades_in_from_level():

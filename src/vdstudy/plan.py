@@ -105,14 +105,15 @@ def resolved(loaded: LoadedStudy, case: Case) -> Case:
 
 
 def make_plan(path: str | Path) -> StudyPlan:
-    """Load the study file at `path` and expand it into its cases: its kind's main cases, then the checks of
-    the first (10× tighter accuracy and output step, exact kinematics); the kind checks what needs the plan."""
+    """Load the study file at `path` and expand it into its cases: its kind's main cases, then the checks (10×
+    tighter accuracy and output step, of the cases the kind verifies, by default the first; exact kinematics, of
+    the first); the kind checks what needs the plan."""
     loaded = load_study(path)
     study = loaded.study
     kind = study_kind(study.kind)
     baseline = Case(name="baseline", accuracy=study.solver.accuracy, kinematics=study.kinematics, variant=study.variant)
     main = [resolved(loaded, case) for case in kind.cases(baseline, loaded)]
-    cases = main + check_cases(main[:1], study)
+    cases = main + check_cases(kind.verified(main, loaded) if main else [], main[:1], study)
     duration, windows = (main[0].duration, main[0].windows) if main else _duration_and_windows(loaded, study.speed)
     plan = StudyPlan(loaded=loaded, cases=tuple(cases), duration=duration, windows=windows)
     if kind.check_plan is not None:
@@ -120,12 +121,14 @@ def make_plan(path: str | Path) -> StudyPlan:
     return plan
 
 
-def check_cases(cases: list[Case], study) -> list[Case]:
-    """The accuracy check (10× tighter accuracy, 10× finer output step: it sees the integrator's and the output
-    sampling's error of the extremes) and, for linearized studies, the exact-kinematics check."""
+def check_cases(verified: list[Case], exact: list[Case], study) -> list[Case]:
+    """The accuracy checks of the cases `verified` (10× tighter accuracy, 10× finer output step: they see the
+    integrator's and the output sampling's error of the extremes) and, for linearized studies, the exact-kinematics
+    checks of the cases `exact`; per case in the order given, its accuracy check first."""
     checks = []
-    for case in cases:
-        if study.verify_accuracy:
+    accuracy, kinematics = {c.name for c in verified}, {c.name for c in exact}
+    for case in {c.name: c for c in [*verified, *exact]}.values():
+        if study.verify_accuracy and case.name in accuracy:
             checks.append(
                 replace(
                     case,
@@ -136,7 +139,7 @@ def check_cases(cases: list[Case], study) -> list[Case]:
                     check="accuracy",
                 )
             )
-        if study.verify_kinematics and case.kinematics == "linearized":
+        if study.verify_kinematics and case.kinematics == "linearized" and case.name in kinematics:
             checks.append(
                 replace(
                     case,

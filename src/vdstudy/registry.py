@@ -63,6 +63,8 @@ class StudyKind:
     name: the `kind:` value; settings: the pydantic model of its block (the study key of the same name), or None.
     check(path, loaded) → loaded: cross-file checks after the study and its vehicle are loaded (may load variants).
     cases(baseline, loaded) → cases: the study's main cases from its baseline case (the checks are added after).
+    verified(main, loaded) → the main cases rerun as accuracy checks (default: the first; the kinematics check
+    is always of the first alone).
     scaled_groups(settings) → parameter groups its cases scale (a variant the study runs must keep them).
     offsets(loaded, case) → the CoordinateOffset entries a case starts from, or None for the excitation's.
     check_plan: 'module:function' (plan) checking what needs the planned cases and windows (e.g. target files).
@@ -84,6 +86,7 @@ class StudyKind:
     settings: type | None = None
     check: Callable = _no_check
     cases: Callable = _main_case_only
+    verified: Callable = lambda main, loaded: main[:1]
     scaled_groups: Callable = _no_groups
     offsets: Callable = lambda loaded, case: None
     check_plan: str | None = None

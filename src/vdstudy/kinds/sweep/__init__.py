@@ -1,7 +1,8 @@
 """Kind `sweep`: a full-factorial grid over the speed and damping rates, one case per grid point.
 
-Cases: named from the axis labels and values ('beta17.5-speed40'); analysis: sweep.csv, the study's metrics per
-grid point, with the rational range of the first axis (kinds/sweep/analysis.py).
+Cases: named from the axis labels and values ('beta17.5-speed40'), the accuracy checks at the grid's corners;
+analysis: sweep.csv, the study's metrics per grid point, with the rational range of the first axis
+(kinds/sweep/analysis.py).
 """
 
 from __future__ import annotations
@@ -32,7 +33,11 @@ def case_axis_value(case: Case, axis, loaded) -> float:
     significant digits, which the scale factor's round trip through the group's rate does not reach)."""
     dimension = "speed" if axis.kind == "speed" else "damping"
     value = case.speed if axis.kind == "speed" else case.scales[axis.group] * group_rate(loaded.vehicle, axis.group)
-    return float(f"{value / unit_scale(axis.unit, dimension):.12g}")
+    return _rounded(value / unit_scale(axis.unit, dimension))
+
+
+def _rounded(value: float) -> float:
+    return float(f"{value:.12g}")
 
 
 def cases(baseline: Case, loaded) -> list[Case]:
@@ -51,6 +56,19 @@ def cases(baseline: Case, loaded) -> list[Case]:
             )
         grid.append(case)
     return grid
+
+
+def grid_corners(main: list[Case], loaded) -> list[Case]:
+    """The cases at the corners of the grid (every axis at its smallest or largest value), in plan order: the
+    accuracy checks then span the grid's speeds and rates, not only its first point."""
+    axes = loaded.study.sweep.axes
+    shown = [[_rounded(v) for _, v, _ in axis_values(axis, loaded)] for axis in axes]
+    ends = [{min(values), max(values)} for values in shown]
+    return [
+        case
+        for case in main
+        if all(case_axis_value(case, axis, loaded) in end for axis, end in zip(axes, ends, strict=True))
+    ]
 
 
 def check(path: Path, loaded):
@@ -111,6 +129,7 @@ KIND = StudyKind(
     settings=Sweep,
     check=check,
     cases=cases,
+    verified=grid_corners,
     scaled_groups=lambda settings: [axis.group for axis in settings.axes if axis.group is not None],
     analyses={"sweep.csv": "vdstudy.kinds.sweep.analysis:sweep_table"},
     report="vdstudy.kinds.sweep.report:report_sections",
