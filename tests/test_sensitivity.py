@@ -10,6 +10,7 @@ import yaml
 from tests.conftest import one_dof
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.kinds.sensitivity.analysis import check_findings, main_step, ranking, sensitivities
+from vdstudy.kinds.sensitivity.report import metrics_table_html
 from vdstudy.kinds.sensitivity.settings import Finding
 from vdstudy.metrics.table import case_metrics
 from vdstudy.plan import make_plan
@@ -100,6 +101,9 @@ def test_sensitivity_of_a_metric_matches_the_analytic_derivative(write_yaml):
     extremes = main_step(table, plan).query("metric in ['min', 'max']")
     by_hand = extremes.groupby("parameter")["relative_sensitivity"].apply(lambda s: s.abs().mean())
     assert ranking(main_step(table, plan)).to_dict() == pytest.approx(by_hand.to_dict())
+    # the report's table of the metrics: one row (kdv, its channel, its window), S per parameter
+    html = metrics_table_html(main_step(table, plan), {"spring_force": "spring force"}, ["k", "c"])
+    assert "spring force" in html and f"{s_c:+.3f}" in html and f"{s_k:+.3f}" in html and ">min<" not in html
 
 
 def test_step_study_and_flags(write_yaml):

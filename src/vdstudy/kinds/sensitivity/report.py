@@ -54,6 +54,19 @@ def matplotlib_colours(n: int) -> list:
     return [palette(i) for i in range(n)]
 
 
+def _parameter_columns_html(frame: pd.DataFrame, index: list[str], parameters: Sequence[str], caption: str) -> str:
+    """S of `frame` with rows `index` and one column per parameter, 3 decimals, a missing S as '—'."""
+    pivot = frame.pivot_table(
+        index=index, columns="parameter", values="relative_sensitivity", sort=False, dropna=False
+    )[list(parameters)]
+    return (
+        pivot.style.format("{:+.3f}", na_rep="—")
+        .set_caption(caption)
+        .set_table_attributes('class="data sensitivity"')
+        .to_html()
+    )
+
+
 def values_table_html(table: pd.DataFrame, labels: Mapping[str, str], parameters: Sequence[str]) -> str:
     """All relative sensitivities: rows (channel, window, Comp/Reb), one column per parameter; flagged as '—'."""
     frame = table.assign(
@@ -61,19 +74,8 @@ def values_table_html(table: pd.DataFrame, labels: Mapping[str, str], parameters
         obstacle=table["window"].map(window_label),
         extreme=table["metric"].map(EXTREME_LABEL),
     )
-    pivot = frame.pivot_table(
-        index=["spring", "obstacle", "extreme"],
-        columns="parameter",
-        values="relative_sensitivity",
-        sort=False,
-        dropna=False,
-    )[list(parameters)]
-    return (
-        pivot.style.format("{:+.3f}", na_rep="—")
-        .set_caption("Relative sensitivities S [-] of every extreme; — : baseline below the near-zero threshold")
-        .set_table_attributes('class="data sensitivity"')
-        .to_html()
-    )
+    caption = "Relative sensitivities S [-] of every extreme; — : baseline below the near-zero threshold"
+    return _parameter_columns_html(frame, ["spring", "obstacle", "extreme"], parameters, caption)
 
 
 def step_study_rows(table: pd.DataFrame, parameter: str, labels: Mapping[str, str]) -> list[dict]:
@@ -103,19 +105,8 @@ def metrics_table_html(table: pd.DataFrame, labels: Mapping[str, str], parameter
     frame = rows.assign(
         channel=rows["channel"].map(lambda c: labels.get(c, c)), window=rows["window"].map(window_label)
     )
-    pivot = frame.pivot_table(
-        index=["metric", "channel", "window"],
-        columns="parameter",
-        values="relative_sensitivity",
-        sort=False,
-        dropna=False,
-    )[list(parameters)]
-    return (
-        pivot.style.format("{:+.3f}", na_rep="—")
-        .set_caption("Relative sensitivities S [-] of the study's metrics (channel: where the baseline's value is)")
-        .set_table_attributes('class="data sensitivity"')
-        .to_html()
-    )
+    caption = "Relative sensitivities S [-] of the study's metrics (channel: where the baseline's value is)"
+    return _parameter_columns_html(frame, ["metric", "channel", "window"], parameters, caption)
 
 
 def summary_sentences(table: pd.DataFrame, axle_channels: Mapping[str, Sequence[str]]) -> list[str]:
