@@ -46,6 +46,15 @@ def _fake_results(tmp_path):
         results / "metrics.csv", index=False
     )
     sweep_table(plan, results).to_csv(results / "sweep.csv", index=False)
+    # the accuracy checks (the grid's corners): each 9 N off its case
+    extremes = [
+        (name, "wheel_force_1_left", "run", -50.0 - shift, 80.0, "kN", 1.0, 2.0)
+        for check in plan.cases
+        if check.check == "accuracy"
+        for name, shift in ((check.check_of, 0.0), (check.name, 0.009))
+    ]
+    columns = ["case", "channel", "window", "min", "max", "unit", "t_min_s", "t_max_s"]
+    pd.DataFrame(extremes, columns=columns).to_csv(results / "extremes.csv", index=False)
     return plan, results
 
 
@@ -82,6 +91,10 @@ def test_the_sweep_tables_fit_the_page_and_compare_with_the_paper_cell_by_cell(t
     assert "Ours − Igembayev et al. 2017 (Table 4; curve R = 650 m): kdv, cell by cell" in report
     assert cells.count("0.010") == 98 and cells.count("0.020") == 1  # the difference table, every cell
     assert "Over the 99 cells of both grids, ours differs from" in " ".join(report.split())
+    # one row per corner's accuracy check, its bound 9 N / 0.9
+    checks = report[report.index('<table class="plain checks">') :].split("</table>")[0]
+    corners = ["beta17.5-speed40", "beta17.5-speed120", "beta192.5-speed40", "beta192.5-speed120"]
+    assert [f"<code>{c}</code>" in checks for c in corners] == [True] * 4 and checks.count("≤ 0.01 kN") == 4
     drawn = _text_on_pages(PdfReader(out / "report.pdf"))
     missing = [cell for cell in cells if "".join(cell.split()) not in drawn]
     assert not missing, f"{len(missing)} table cells not on any page, e.g. {missing[:5]}"
