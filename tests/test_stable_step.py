@@ -90,3 +90,11 @@ def test_a_stiff_oscillator_s_largest_step_is_capped_below_its_bound(tmp_path):
     plan = make_plan(study)
     _, record = run_case(plan, plan.cases[0])
     assert record["statistics"]["largest_step_s"] <= expected * (1 + 1e-9)
+
+
+def test_derivatives_that_are_not_finite_give_no_cap(monkeypatch):
+    """(Drake itself raises on a NaN generalized force; a NaN internal-state rate reaches the derivatives.)"""
+    from vdstudy.model import stable_step
+
+    monkeypatch.setattr(stable_step, "state_matrix", lambda system, x0: np.array([[np.nan]]))
+    assert stable_step.stable_max_step(None, np.zeros(1), "runge_kutta3") == np.inf

@@ -60,8 +60,11 @@ def stability_bound(eigenvalues: np.ndarray, integrator: str) -> float:
 
 
 def stable_max_step(system: VehicleSystem, x0: np.ndarray, integrator: str) -> float:
-    """STABILITY_MARGIN × the stability bound [s] of `integrator` on the system linearized about state x0."""
+    """STABILITY_MARGIN × the stability bound [s] of `integrator` on the system linearized about state x0; inf
+    (no cap) where the derivatives about x0 are not finite: the integration then meets that and fails with it."""
     if integrator not in STABILITY_POLYNOMIALS:
         return np.inf
-    eigenvalues = np.linalg.eigvals(state_matrix(system, x0))
-    return STABILITY_MARGIN * stability_bound(eigenvalues, integrator)
+    matrix = state_matrix(system, x0)
+    if not np.isfinite(matrix).all():
+        return np.inf
+    return STABILITY_MARGIN * stability_bound(np.linalg.eigvals(matrix), integrator)
