@@ -21,6 +21,12 @@ onsuccess:
     print(run_summary(Path("results"), list(PLANS)))
 
 
+# On a cluster the index (one small HTML page from every study's summary) is written where Snakemake runs.
+localrules:
+    all,
+    index,
+
+
 rule all:
     default_target: True
     input:

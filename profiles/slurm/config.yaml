@@ -21,6 +21,8 @@ set-resources:
   extremes: {mem_mb: 1000, runtime: 10, cpus_per_task: 1}
   analyse: {mem_mb: 1000, runtime: 10, cpus_per_task: 1}
   report: {mem_mb: 2000, runtime: 20, cpus_per_task: 1}
-  index: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+# A study's tables and report are one sbatch job (its extremes, analysis and report in turn), not three: each job
+# costs a queue wait and a status poll (the plugin polls 10 s less often each round no job has finished).
+groups: [extremes=tables, analyse=tables, report=tables]
 # Greedy job selection (see profiles/local): the ILP over thousands of ready cases costs more than it saves.
 scheduler: greedy
