@@ -95,7 +95,13 @@ def test_the_sweep_tables_fit_the_page_and_compare_with_the_paper_cell_by_cell(t
     checks = report[report.index('<table class="plain checks">') :].split("</table>")[0]
     corners = ["beta17.5-speed40", "beta17.5-speed120", "beta192.5-speed40", "beta192.5-speed120"]
     assert [f"<code>{c}</code>" in checks for c in corners] == [True] * 4 and checks.count("≤ 0.01 kN") == 4
+    # a study of more than 60 cases: the HTML lists every case, the PDF only those that did not complete
+    cases = report[report.index('<section id="cases">') :].split("</section>")[0]
+    assert cases.count('<tr class="status-complete">') == len(plan.cases) == 103
     drawn = _text_on_pages(PdfReader(out / "report.pdf"))
-    missing = [cell for cell in cells if "".join(cell.split()) not in drawn]
+    assert "ThePDFlistsonlythecasesthatdidnotcomplete(0of103)" in drawn and "beta87.5-speed80" not in drawn
+    assert "accuracy1e-03(99cases)" in drawn  # the provenance counts a long list of cases
+    outside_cases = report.replace(cases, "")
+    missing = [cell for cell in _cells(outside_cases) if "".join(cell.split()) not in drawn]
     assert not missing, f"{len(missing)} table cells not on any page, e.g. {missing[:5]}"
     assert np.isfinite(pd.read_csv(results / "sweep.csv")["kdv"]).all()

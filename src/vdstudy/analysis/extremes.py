@@ -4,35 +4,45 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 COLUMNS = ["case", "channel", "window", "min", "max", "unit", "t_min_s", "t_max_s"]
 
 
-def case_extremes(histories: pd.DataFrame, record: dict) -> pd.DataFrame:
-    """Minimum and maximum of each channel over each window [start, end) of one case, with their times."""
+def extreme_rows(histories, record: dict) -> list[tuple]:
+    """Rows of COLUMNS: minimum and maximum of each channel over each window [start, end) of one case (the last
+    window to the end of the run), with their times [s]. `histories` maps a column name to its samples (a
+    DataFrame or a dict of arrays)."""
+    time = np.asarray(histories["time_s"])
+    channels = list(record["channels"])
+    values = np.array([np.asarray(histories[channel]) for channel in channels])  # channels × samples
     rows = []
-    time = histories["time_s"].to_numpy()
     for window in record["windows"]:
         inside = (time >= window["start"]) & (time < window["end"])
         if window is record["windows"][-1]:
             inside |= time == window["end"]
-        for channel, info in record["channels"].items():
-            values = histories[channel].to_numpy()[inside]
-            t = time[inside]
+        t, part = time[inside], values[:, inside]
+        lowest, highest = part.argmin(axis=1), part.argmax(axis=1)
+        for k, channel in enumerate(channels):
             rows.append(
-                {
-                    "case": record["case"]["name"],
-                    "channel": channel,
-                    "window": window["name"],
-                    "min": values.min(),
-                    "max": values.max(),
-                    "unit": info["unit"],
-                    "t_min_s": t[values.argmin()],
-                    "t_max_s": t[values.argmax()],
-                }
+                (
+                    record["case"]["name"],
+                    channel,
+                    window["name"],
+                    part[k, lowest[k]],
+                    part[k, highest[k]],
+                    record["channels"][channel]["unit"],
+                    t[lowest[k]],
+                    t[highest[k]],
+                )
             )
-    return pd.DataFrame(rows, columns=COLUMNS)
+    return rows
+
+
+def case_extremes(histories, record: dict) -> pd.DataFrame:
+    """The table of `extreme_rows` of one case."""
+    return pd.DataFrame(extreme_rows(histories, record), columns=COLUMNS)
 
 
 def read_extremes(results: Path) -> pd.DataFrame:

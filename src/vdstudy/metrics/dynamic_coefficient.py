@@ -12,7 +12,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from vdstudy.schema.errors import InputError
 
@@ -27,15 +26,15 @@ def check(path: Path, loaded, spec, key: str) -> None:
             )
 
 
-def coefficient(histories: pd.DataFrame, channel: str, window: dict, last: bool) -> float:
+def coefficient(histories, channel: str, window: dict, last: bool) -> float:
     """max over the window's samples of |F(t) − F(0)| / |F(0)| of one channel."""
-    time = histories["time_s"].to_numpy()
+    time = np.asarray(histories["time_s"])
     inside = (time >= window["start"]) & ((time < window["end"]) | last)
-    series = histories[channel].to_numpy()
+    series = np.asarray(histories[channel])
     return float(np.max(np.abs(series[inside] - series[0])) / abs(series[0]))
 
 
-def compute(histories: pd.DataFrame, record: dict, spec) -> list[tuple]:
+def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel of the maximum, window, K_dv, '-') for every window of the case."""
     rows = []
     for k, window in enumerate(record["windows"]):

@@ -1,18 +1,20 @@
 """Metrics `min` and `max`: the extreme values of every monitored channel in every window, in its unit.
 
-The same numbers as extremes.csv (vdstudy.analysis.extremes.case_extremes, which also gives their times).
+The same numbers as extremes.csv (vdstudy.analysis.extremes.extreme_rows, which also gives their times).
 """
 
 from __future__ import annotations
 
-import pandas as pd
+from vdstudy.analysis.extremes import COLUMNS
+
+_CHANNEL, _WINDOW, _UNIT = (COLUMNS.index(name) for name in ("channel", "window", "unit"))
 
 
-def rows(table: pd.DataFrame) -> list[tuple]:
-    """('min' or 'max', channel, window, value, unit) of every extreme of one case's extremes table
-    (vdstudy.analysis.extremes.case_extremes): all minima, then all maxima."""
+def rows(extremes: list[tuple]) -> list[tuple]:
+    """('min' or 'max', channel, window, value, unit) of every extreme of one case's rows of extremes
+    (vdstudy.analysis.extremes.extreme_rows): all minima, then all maxima."""
     return [
-        (extreme, *row)
+        (extreme, row[_CHANNEL], row[_WINDOW], row[COLUMNS.index(extreme)], row[_UNIT])
         for extreme in ("min", "max")
-        for row in zip(table["channel"], table["window"], table[extreme], table["unit"], strict=True)
+        for row in extremes
     ]

@@ -9,36 +9,47 @@ import json
 from pathlib import Path
 
 import pandas as pd
+import pyarrow.parquet as pq
 
 from vdstudy.analysis.extremes import COLUMNS as EXTREME_COLUMNS
-from vdstudy.analysis.extremes import case_extremes
+from vdstudy.analysis.extremes import extreme_rows
 from vdstudy.metrics import extremes, metric_module
 
 COLUMNS = ["case", "metric", "channel", "window", "value", "unit"]
 
 
-def case_metrics(histories: pd.DataFrame, record: dict, specs, extremes_table: pd.DataFrame) -> pd.DataFrame:
-    """Every metric of one complete case: its extremes (metrics 'min' and 'max', from its extremes table), then
-    the study's `specs`."""
-    rows = extremes.rows(extremes_table)
+def metric_rows(histories, record: dict, specs, extremes_rows: list[tuple]) -> list[tuple]:
+    """Rows of COLUMNS of one complete case: its extremes (metrics 'min' and 'max', from its rows of extremes),
+    then the study's `specs`. `histories` maps a column name to its samples (a DataFrame or a dict of arrays)."""
+    rows = extremes.rows(extremes_rows)
     for spec in specs:
         rows += [(spec.name, *row) for row in metric_module(spec.kind).compute(histories, record, spec)]
-    frame = pd.DataFrame(rows, columns=COLUMNS[1:])
-    frame.insert(0, "case", record["case"]["name"])
-    return frame
+    return [(record["case"]["name"], *row) for row in rows]
+
+
+def case_metrics(histories, record: dict, specs, extremes_table: pd.DataFrame) -> pd.DataFrame:
+    """The table of `metric_rows` of one case, from its extremes table (vdstudy.analysis.extremes)."""
+    rows = list(extremes_table[EXTREME_COLUMNS].itertuples(index=False, name=None))
+    return pd.DataFrame(metric_rows(histories, record, specs, rows), columns=COLUMNS)
+
+
+def _histories(parquet: Path) -> dict:
+    """Every column of a case's histories file as a numpy array, by name (without pandas: a study of thousands
+    of cases reads them all)."""
+    table = pq.read_table(parquet, use_threads=False)  # a few columns: threads cost more than they save
+    return {name: table.column(name).to_numpy() for name in table.column_names}
 
 
 def study_tables(case_files: list[tuple[Path, Path]], specs) -> tuple[pd.DataFrame, pd.DataFrame]:
     """extremes.csv and metrics.csv of a study from its complete cases' (parquet, json) pairs, in the given case
     order; each case is read once."""
-    extremes_frames, metric_frames = [], []
+    extreme_table, metric_table = [], []
     for parquet, record_file in case_files:
-        histories, record = pd.read_parquet(parquet), json.loads(record_file.read_text())
-        extremes_frames.append(case_extremes(histories, record))
-        metric_frames.append(case_metrics(histories, record, specs, extremes_frames[-1]))
-    if not case_files:
-        return pd.DataFrame(columns=EXTREME_COLUMNS), pd.DataFrame(columns=COLUMNS)
-    return pd.concat(extremes_frames, ignore_index=True), pd.concat(metric_frames, ignore_index=True)
+        histories, record = _histories(parquet), json.loads(record_file.read_text())
+        rows = extreme_rows(histories, record)
+        extreme_table += rows
+        metric_table += metric_rows(histories, record, specs, rows)
+    return pd.DataFrame(extreme_table, columns=EXTREME_COLUMNS), pd.DataFrame(metric_table, columns=COLUMNS)
 
 
 def read_metrics(results: Path) -> pd.DataFrame:
