@@ -99,9 +99,23 @@ def test_the_sweep_tables_fit_the_page_and_compare_with_the_paper_cell_by_cell(t
     cases = report[report.index('<section id="cases">') :].split("</section>")[0]
     assert cases.count('<tr class="status-complete">') == len(plan.cases) == 103
     drawn = _text_on_pages(PdfReader(out / "report.pdf"))
-    assert "ThePDFlistsonlythecasesthatdidnotcomplete(0of103)" in drawn and "beta87.5-speed80" not in drawn
+    assert "Thestudyhas103cases:thePDFlistsonlythosethatdidnotcomplete(none)" in drawn
+    assert "beta87.5-speed80" not in drawn and "derivativeevaluations" not in drawn  # no empty table either
     assert "accuracy1e-03(99cases)" in drawn  # the provenance counts a long list of cases
     outside_cases = report.replace(cases, "")
     missing = [cell for cell in _cells(outside_cases) if "".join(cell.split()) not in drawn]
     assert not missing, f"{len(missing)} table cells not on any page, e.g. {missing[:5]}"
     assert np.isfinite(pd.read_csv(results / "sweep.csv")["kdv"]).all()
+
+
+def test_the_pdf_of_a_long_study_lists_the_cases_that_did_not_complete(tmp_path):
+    plan, results = _fake_results(tmp_path)
+    record = results / "cases/beta70-speed60.json"
+    failed = json.loads(record.read_text()) | {"status": "failed", "reason": "made up for the test"}
+    record.write_text(json.dumps(failed))
+    out = tmp_path / "out"
+    render_report(STUDY, results, out / "report.html", out / "report.pdf")
+    drawn = _text_on_pages(PdfReader(out / "report.pdf"))
+    assert "Thestudyhas103cases:thePDFlistsonlythosethatdidnotcomplete(1)" in drawn
+    assert "beta70-speed60failed" in drawn and "madeupforthetest" in drawn and "beta87.5-speed80" not in drawn
+    assert (out / "report.html").read_text().count('<tr class="status-complete">') == 102
