@@ -42,7 +42,7 @@ def growth_over_fixed_steps(eigenvalue: complex, integrator: str, step: float, s
     return float(np.linalg.norm(context.get_continuous_state_vector().CopyToVector()))
 
 
-@pytest.mark.parametrize("integrator", ["runge_kutta2", "runge_kutta3", "runge_kutta5"])
+@pytest.mark.parametrize("integrator", ["runge_kutta2", "runge_kutta3", "bogacki_shampine3", "runge_kutta5"])
 @pytest.mark.parametrize("zeta", [0.035, 0.3, 2.0])
 def test_drake_s_fixed_step_integrators_decay_just_below_the_bound_and_grow_just_above(integrator, zeta):
     eigenvalue = oscillator_eigenvalue(1000.0, zeta)

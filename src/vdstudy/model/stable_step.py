@@ -17,11 +17,13 @@ from vdstudy.model.linearization import state_matrix
 from vdstudy.model.system import VehicleSystem
 
 # R(z) = Σ c_k z^k of Drake's explicit integrators, by their Butcher tableaux: the explicit trapezoid rule (RK2),
-# Kutta's third-order rule (RK3; any three-stage third-order method), Dormand-Prince 5(4) (RK5, the fifth-order
-# solution's stability polynomial; Hairer, Nørsett and Wanner, Solving ODEs I, section IV.2).
+# Kutta's third-order rule (RK3; any three-stage third-order method, so also Bogacki-Shampine 3(2), whose fourth
+# stage only estimates the error), Dormand-Prince 5(4) (RK5, the fifth-order solution's stability polynomial;
+# Hairer, Nørsett and Wanner, Solving ODEs I, section IV.2).
 STABILITY_POLYNOMIALS = {
     "runge_kutta2": (1.0, 1.0, 1 / 2),
     "runge_kutta3": (1.0, 1.0, 1 / 2, 1 / 6),
+    "bogacki_shampine3": (1.0, 1.0, 1 / 2, 1 / 6),
     "runge_kutta5": (1.0, 1.0, 1 / 2, 1 / 6, 1 / 24, 1 / 120, 1 / 600),
 }
 # The cap is this share of the bound: the contact stiffness rises with the load (Hertz: the frequency with F^(1/6),
