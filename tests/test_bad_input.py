@@ -697,8 +697,83 @@ def test_key_with_a_colon_is_quoted(tmp_path):
 
 # --- metrics -------------------------------------------------------------------------------------------------
 def test_a_metric_of_an_unknown_kind(tmp_path):
-    metric = {"name": "aw", "kind": "iso2631", "channels": ["tire_force"]}
-    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].kind: unknown metric kind 'iso2631'")
+    metric = {"name": "nmv", "kind": "en12299", "channels": ["tire_force"]}
+    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].kind: unknown metric kind 'en12299'")
+
+
+SEAT = {
+    "name": "seat",
+    "kind": "acceleration",
+    "at": {"body": "sprung_mass", "point": ["0 m", "0 m", "0.6 m"]},
+    "unit": "m/s^2",
+}
+
+
+def _comfort_error(tmp_path, metric: dict, *fragments: str, channel: dict = SEAT) -> None:
+    vehicle = _vehicle()
+    vehicle["channels"].append(channel)
+    _study_error(tmp_path, _study(metrics=[{"name": "aw", "kind": "iso2631", **metric}]), *fragments, vehicle=vehicle)
+
+
+def test_an_acceleration_channel_on_a_body_that_does_not_exist(tmp_path):
+    data = _vehicle()
+    data["channels"].append({**SEAT, "at": {"body": "seat_frame", "point": ["0 m", "0 m", "0.6 m"]}})
+    _vehicle_error(tmp_path, data, "channels[3].at.body: channel 'seat': body 'seat_frame' does not exist")
+
+
+def test_an_acceleration_channel_on_the_world(tmp_path):
+    data = _vehicle()
+    data["channels"].append({**SEAT, "at": {"body": "world", "point": ["0 m", "0 m", "0.6 m"]}})
+    _vehicle_error(tmp_path, data, "channels[3].at.body: channel 'seat': the world does not accelerate")
+
+
+def test_an_acceleration_channel_in_a_length_unit(tmp_path):
+    data = _vehicle()
+    data["channels"].append({**SEAT, "unit": "mm"})
+    _vehicle_error(tmp_path, data, "channels[3].unit: channel 'seat': unit 'mm'")
+
+
+def test_a_weighting_that_does_not_exist(tmp_path):
+    metric = {"channels": ["seat"], "quantity": "a_w", "weighting": "Wz"}
+    _comfort_error(
+        tmp_path, metric, "metrics[0].weighting: unknown weighting 'Wz'; ['Wk', 'Wd', 'Wc', 'We', 'Wf', 'Wb']"
+    )
+
+
+def test_a_comfort_quantity_that_does_not_exist(tmp_path):
+    metric = {"channels": ["seat"], "quantity": "rms", "weighting": "Wk"}
+    _comfort_error(tmp_path, metric, "metrics[0].quantity: 'rms' is not one of ['a_w', 'vdv', 'mtvv', 'crest_factor']")
+
+
+def test_a_comfort_metric_of_a_force(tmp_path):
+    metric = {"channels": ["tire_force"], "quantity": "a_w", "weighting": "Wk"}
+    _comfort_error(tmp_path, metric, "metrics[0].channels[0]: 'tire_force' is not an acceleration channel")
+
+
+def test_weightings_and_factors_one_per_channel(tmp_path):
+    two = {"channels": ["seat", "seat"], "quantity": "a_w"}
+    _comfort_error(
+        tmp_path,
+        {**two, "weighting": ["Wk", "Wd", "Wd"]},
+        "metrics[0].weighting: give one weighting or one per channel (2), got 3",
+    )
+    _comfort_error(
+        tmp_path,
+        {**two, "weighting": "Wk", "factors": [1.4]},
+        "metrics[0].factors: give one positive factor k per channel, got [1.4]",
+    )
+    _comfort_error(
+        tmp_path, {**two, "quantity": "mtvv", "weighting": "Wk"}, "metrics[0].channels: mtvv is of one channel, got 2"
+    )
+
+
+def test_an_option_of_another_metric_kind(tmp_path):
+    metric = {"name": "kdv", "kind": "dynamic_coefficient", "channels": ["tire_force"], "weighting": "Wk"}
+    _study_error(
+        tmp_path,
+        _study(metrics=[metric]),
+        "metrics[0].weighting: a metric of kind 'dynamic_coefficient' takes no 'weighting'",
+    )
 
 
 def test_a_metric_on_a_channel_not_monitored(tmp_path):

@@ -98,7 +98,8 @@ def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution
 
 
 def _independent_quarter_car(speed, duration, start):
-    """The same quarter car written out by hand and integrated with scipy's Radau solver."""
+    """The same quarter car written out by hand and integrated with scipy's Radau solver: times [s], suspension
+    deflection from static [m] and the sprung mass's acceleration [m/s²] at every millisecond."""
     x_static_u = -(MS + MU) * G / KT  # unsprung static position (design position 0)
     x_static_s = x_static_u  # preload carries the sprung weight: suspension at design length
 
@@ -125,7 +126,8 @@ def _independent_quarter_car(speed, duration, start):
         atol=1e-12,
         max_step=1e-3,
     )
-    return t, (sol.y[0] - sol.y[1]) - (x_static_s - x_static_u)
+    sprung_acceleration = np.array([rhs(ti, yi)[2] for ti, yi in zip(t, sol.y.T, strict=True)])
+    return t, (sol.y[0] - sol.y[1]) - (x_static_s - x_static_u), sprung_acceleration
 
 
 @pytest.mark.parametrize("speed_kmh", [10, 43])
@@ -147,7 +149,7 @@ def test_quarter_car_over_one_obstacle_matches_an_independent_scipy_integration(
     )
     plan = make_plan(study)
     histories, _ = run_case(plan, plan.cases[0])
-    t, deflection = _independent_quarter_car(plan.loaded.study.speed, plan.duration, 1.0)
+    t, deflection, _ = _independent_quarter_car(plan.loaded.study.speed, plan.duration, 1.0)
     ours = histories["suspension_deflection"].to_numpy() / 1e3
     # accuracy 1e-6 against Radau at rtol 1e-9: 3e-6 of the peak measured (10 and 43 km/h); allowed 1e-4, 30×
     # that, so a 1 % error of any force law, a sign flip of a road or rate term or a tensile tire fails here

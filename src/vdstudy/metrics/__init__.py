@@ -5,8 +5,9 @@ extremes of every monitored channel in every window are always there. The `extre
 every complete case, to results/<study>/metrics.csv: `case, metric, channel, window, value, unit` (full
 precision). A metric kind is one module of this package with
 
+- `OPTIONS`: the option keys of MetricSpec it takes (the core rejects the others);
 - `check(path, loaded, spec, key)`: raise InputError for a spec that does not fit the study (after the core
-  checked that its channels are monitored);
+  checked that its channels are monitored and it gives only its options);
 - `compute(histories, record, spec)` → rows (channel, window, value, unit), one per window at least;
 
 and its name in METRICS (docs/extending.md, "How to add a metric"). The table is built by
@@ -21,7 +22,7 @@ from pathlib import Path
 from vdstudy.schema.checks import check_monitored
 from vdstudy.schema.errors import InputError
 
-METRICS = ("dynamic_coefficient",)  # the metric kinds a study may ask for, each a module of this package
+METRICS = ("dynamic_coefficient", "iso2631")  # the metric kinds a study may ask for, each a module of this package
 
 
 def metric_module(kind: str):
@@ -36,4 +37,7 @@ def check_metrics(path: Path, loaded) -> None:
         if spec.kind not in METRICS:
             raise InputError(f"{path}: {key}.kind: unknown metric kind {spec.kind!r}; {list(METRICS)} are known")
         check_monitored(path, loaded, spec.channels, f"{key}.channels")
-        metric_module(spec.kind).check(path, loaded, spec, key)
+        module = metric_module(spec.kind)
+        for option in sorted(set(spec.model_fields_set) - {"name", "kind", "channels"} - set(module.OPTIONS)):
+            raise InputError(f"{path}: {key}.{option}: a metric of kind {spec.kind!r} takes no {option!r}")
+        module.check(path, loaded, spec, key)

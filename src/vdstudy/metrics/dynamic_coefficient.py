@@ -15,6 +15,8 @@ import numpy as np
 
 from vdstudy.schema.errors import InputError
 
+OPTIONS = ()
+
 
 def check(path: Path, loaded, spec, key: str) -> None:
     """Force channels only: the coefficient divides by the static force."""

@@ -1,4 +1,5 @@
-"""Monitored channels computed from sampled states: deflections and displacements relative to static."""
+"""Monitored channels computed from sampled states: deflections and displacements relative to static, and
+accelerations (vdstudy.model.accelerations)."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import numpy as np
 from vdstudy.model.kinematics import KINEMATICS, JointCoordinate, PointPair
 from vdstudy.model.plant import PlantModel
 from vdstudy.model.system import VehicleSystem
-from vdstudy.schema.vehicle import ElementChannel, JointCoordinateChannel, channel_dimension
+from vdstudy.schema.vehicle import AccelerationChannel, ElementChannel, JointCoordinateChannel, channel_dimension
 from vdstudy.units import unit_scale
 
 
@@ -27,6 +28,11 @@ def channel_values(
     s_static, _, _ = forces.evaluate(np.zeros(1), system.rest_state(q_static)[:, None])
     index = {name: i for i, name in enumerate(forces.names)}
     displacements = _measured_channels(system, names, q, q_static)
+    accelerations = [c for c in map(vehicle.channel, names) if isinstance(c, AccelerationChannel)]
+    if accelerations:
+        from vdstudy.model.accelerations import point_accelerations
+
+        displacements |= point_accelerations(system, accelerations, times, states)
     out = {}
     for name in names:
         channel = vehicle.channel(name)
@@ -47,7 +53,7 @@ def _measured_channels(system: VehicleSystem, names, q: np.ndarray, q_static: np
     """Relative-displacement [m] and joint-coordinate [m, rad] channels from static equilibrium, with the system's
     kinematics."""
     channels = [system.vehicle.channel(n) for n in names]
-    channels = [c for c in channels if not isinstance(c, ElementChannel)]
+    channels = [c for c in channels if not isinstance(c, ElementChannel | AccelerationChannel)]
     if not channels:
         return {}
     measures = [channel_measure(system.plant_model, c) for c in channels]

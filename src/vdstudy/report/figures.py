@@ -18,6 +18,7 @@ QUANTITY = {
     "element_force": "force",
     "relative_displacement": "displacement",
     "joint_coordinate": "coordinate",
+    "acceleration": "acceleration",
 }
 
 

@@ -92,7 +92,22 @@ class JointCoordinateChannel(Strict):
     label: str | None = None
 
 
-Channel = Annotated[ElementChannel | RelativeDisplacementChannel | JointCoordinateChannel, Discriminator("kind")]
+class AccelerationChannel(Strict):
+    """Absolute acceleration of a point fixed on a body along `direction` (world axes, or the body's own axes
+    that turn with it), from the plant's accelerations at each sample; gravity not included (zero at rest)."""
+
+    kind: Literal["acceleration"]
+    name: str
+    at: Attachment
+    direction: Direction = (0.0, 0.0, 1.0)
+    axes: Literal["world", "body"] = "world"
+    unit: str
+    label: str | None = None
+
+
+Channel = Annotated[
+    ElementChannel | RelativeDisplacementChannel | JointCoordinateChannel | AccelerationChannel, Discriminator("kind")
+]
 
 
 class ParameterMember(Strict):
@@ -239,12 +254,14 @@ class Vehicle(Strict):
                 unit_scale(c.unit, channel_dimension(c, self))
             except UnitError as exc:
                 raise LocatedError(("channels", i, "unit"), f"{where}: unit {c.unit!r}: {exc}") from None
-            for end in ("a", "b"):
+            for end in ("a", "b", "at"):
                 attachment = getattr(c, end, None)
                 if attachment is not None and attachment.body not in bodies | {WORLD}:
                     raise LocatedError(
                         ("channels", i, end, "body"), f"{where}: body {attachment.body!r} does not exist"
                     )
+            if isinstance(c, AccelerationChannel) and c.at.body == WORLD:
+                raise LocatedError(("channels", i, "at", "body"), f"{where}: the world does not accelerate")
 
     def _check_groups_and_variants(self, bodies: set[str]) -> None:
         """Parameter groups scale existing laws; groups and variants have case-name-safe names; variants
@@ -298,6 +315,8 @@ def channel_dimension(channel, vehicle: Vehicle) -> str:
     """Dimension (a vdstudy.units name) of a channel's values."""
     if isinstance(channel, RelativeDisplacementChannel):
         return "length"
+    if isinstance(channel, AccelerationChannel):
+        return "acceleration"
     if isinstance(channel, JointCoordinateChannel):
         joint = next(j for j in vehicle.joints if j.name == channel.joint)
         return "angle" if is_rotation(joint, channel.coordinate) else "length"

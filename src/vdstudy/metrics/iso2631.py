@@ -1,0 +1,88 @@
+"""Metric kind `iso2631`: a comfort quantity of frequency-weighted acceleration channels, per window (ISO 2631-1).
+
+Each channel is weighted over the whole run (vdstudy.comfort.weighting, from rest at t = 0), then evaluated in
+each window [start, end) (the last one to the end of the run), vdstudy.comfort.iso2631:
+
+- `a_w` [m/s²]: the weighted r.m.s.; over several channels the vibration total value a_v = (Σ k² a_w²)^½;
+- `vdv` [m/s^1.75]: the vibration dose value; over several channels (Σ (k VDV)⁴)^¼;
+- `mtvv` [m/s²] and `crest_factor` [-]: of one channel (times its k for mtvv).
+
+The row's channel is the channel, or the channels joined by '+'.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from vdstudy.comfort import iso2631
+from vdstudy.comfort.weighting import WEIGHTINGS, weigh
+from vdstudy.schema.errors import InputError
+
+OPTIONS = ("quantity", "weighting", "factors")
+QUANTITIES = {"a_w": "m/s^2", "vdv": "m/s^1.75", "mtvv": "m/s^2", "crest_factor": "-"}
+SINGLE_CHANNEL = ("mtvv", "crest_factor")
+
+
+def weightings(spec) -> tuple[str, ...]:
+    """The weighting of each of the spec's channels."""
+    given = (spec.weighting,) if isinstance(spec.weighting, str) else tuple(spec.weighting or ())
+    return given * len(spec.channels) if len(given) == 1 else given
+
+
+def check(path: Path, loaded, spec, key: str) -> None:
+    """Acceleration channels, a known quantity, one known weighting (or one per channel) and one positive factor
+    per channel; mtvv and crest_factor of one channel."""
+    if spec.quantity not in QUANTITIES:
+        raise InputError(f"{path}: {key}.quantity: {spec.quantity!r} is not one of {list(QUANTITIES)}")
+    for i, channel in enumerate(spec.channels):
+        if loaded.vehicle.channel(channel).kind != "acceleration":
+            raise InputError(
+                f"{path}: {key}.channels[{i}]: {channel!r} is not an acceleration channel; ISO 2631-1 weights "
+                "accelerations"
+            )
+    if spec.quantity in SINGLE_CHANNEL and len(spec.channels) != 1:
+        raise InputError(f"{path}: {key}.channels: {spec.quantity} is of one channel, got {len(spec.channels)}")
+    names = weightings(spec)
+    if len(names) != len(spec.channels):
+        raise InputError(
+            f"{path}: {key}.weighting: give one weighting or one per channel ({len(spec.channels)}), got {len(names)}"
+        )
+    for name in names:
+        if name not in WEIGHTINGS:
+            raise InputError(f"{path}: {key}.weighting: unknown weighting {name!r}; {list(WEIGHTINGS)} are known")
+    factors = spec.factors or ()
+    if spec.factors is not None and (len(factors) != len(spec.channels) or min(factors) <= 0):
+        raise InputError(f"{path}: {key}.factors: give one positive factor k per channel, got {list(factors)}")
+
+
+def compute(histories, record: dict, spec) -> list[tuple]:
+    """(channel(s), window, value, unit) for every window of the case."""
+    from vdstudy.units import si_factor
+
+    time = np.asarray(histories["time_s"])
+    step = float(time[1] - time[0])
+    weighted = [
+        weigh(np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]), step, name)
+        for c, name in zip(spec.channels, weightings(spec), strict=True)
+    ]
+    factors = spec.factors or (1.0,) * len(spec.channels)
+    label, unit = "+".join(spec.channels), QUANTITIES[spec.quantity]
+    rows = []
+    for k, window in enumerate(record["windows"]):
+        last = k == len(record["windows"]) - 1
+        inside = (time >= window["start"]) & ((time < window["end"]) | last)
+        parts = [a[inside] for a in weighted]
+        rows.append((label, window["name"], _value(spec.quantity, parts, step, factors), unit))
+    return rows
+
+
+def _value(quantity: str, parts: list[np.ndarray], step: float, factors) -> float:
+    if quantity == "a_w":
+        return iso2631.combined([iso2631.weighted_rms(a) for a in parts], factors, 2)
+    if quantity == "vdv":
+        return iso2631.combined([iso2631.vibration_dose(a, step) for a in parts], factors, 4)
+    if quantity == "mtvv":
+        return factors[0] * iso2631.mtvv(parts[0], step)
+    return iso2631.crest_factor(parts[0])
