@@ -697,8 +697,8 @@ def test_key_with_a_colon_is_quoted(tmp_path):
 
 # --- metrics -------------------------------------------------------------------------------------------------
 def test_a_metric_of_an_unknown_kind(tmp_path):
-    metric = {"name": "nmv", "kind": "en12299", "channels": ["tire_force"]}
-    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].kind: unknown metric kind 'en12299'")
+    metric = {"name": "noise", "kind": "interior_noise", "channels": ["tire_force"]}
+    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].kind: unknown metric kind 'interior_noise'")
 
 
 SEAT = {
@@ -747,7 +747,9 @@ def test_a_comfort_quantity_that_does_not_exist(tmp_path):
 
 def test_a_comfort_metric_of_a_force(tmp_path):
     metric = {"channels": ["tire_force"], "quantity": "a_w", "weighting": "Wk"}
-    _comfort_error(tmp_path, metric, "metrics[0].channels[0]: 'tire_force' is not an acceleration channel")
+    _comfort_error(
+        tmp_path, metric, "metrics[0].channels[0]: 'tire_force' is not an acceleration channel; comfort is judged"
+    )
 
 
 def test_weightings_and_factors_one_per_channel(tmp_path):
@@ -765,6 +767,40 @@ def test_weightings_and_factors_one_per_channel(tmp_path):
     _comfort_error(
         tmp_path, {**two, "quantity": "mtvv", "weighting": "Wk"}, "metrics[0].channels: mtvv is of one channel, got 2"
     )
+
+
+def test_en12299_with_two_vertical_channels(tmp_path):
+    metric = {"name": "nmv", "kind": "en12299", "channels": ["seat", "seat"]}
+    vehicle = _vehicle()
+    vehicle["channels"].append(SEAT)
+    _study_error(
+        tmp_path, _study(metrics=[metric]), "metrics[0].channels: N_MV takes one vertical channel", vehicle=vehicle
+    )
+
+
+def test_en12299_on_a_case_too_short_for_one_5_s_block(tmp_path):
+    """The obstacle windows of the quarter car at 10 km/h last about 1.4 s."""
+    from vdstudy.plan import make_plan
+
+    vehicle = _vehicle()
+    vehicle["channels"].append(SEAT)
+    _write(tmp_path / "vehicle.yaml", vehicle)
+    study = _write(tmp_path / "study.yaml", _study(metrics=[{"name": "nmv", "kind": "en12299", "channels": ["seat"]}]))
+    with pytest.raises(InputError) as caught:
+        make_plan(study)
+    assert re.fullmatch(
+        rf"{re.escape(str(study))}: metrics\[0\]: N_MV needs at least one 5 s block, but window 'obstacle_1' of case "
+        r"'baseline' lasts [0-9.]+ s",
+        str(caught.value),
+    ), str(caught.value)
+
+
+def test_road_holding_on_channels_of_the_wrong_kind(tmp_path):
+    metric = {"name": "load", "kind": "road_holding", "channels": ["suspension_deflection"], "quantity": "load_ratio"}
+    message = "metrics[0].channels[0]: load_ratio needs the force of a tire_contact element; 'suspension_deflection'"
+    _study_error(tmp_path, _study(metrics=[metric]), message)
+    metric = {"name": "used", "kind": "road_holding", "channels": ["suspension_deflection"], "quantity": "travel_used"}
+    _study_error(tmp_path, _study(metrics=[metric]), "metrics[0].travel: give the available travel for travel_used")
 
 
 def test_an_option_of_another_metric_kind(tmp_path):

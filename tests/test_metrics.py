@@ -100,3 +100,72 @@ def test_iso2631_metrics_of_a_sine_through_the_whole_chain():
         "crest_factor": "-",
         "a_v": "m/s^2",
     }
+
+
+def test_road_holding_of_sines_by_hand():
+    """A tire force 10 kN + 3 kN sin (front) and max(10 + 15 sin, 0) kN (rear, off the road while sin < −2/3),
+    a deflection of 30 mm sin at 2 Hz over 10 s: load ratio 3/√2/10 front, time off 10 s (π − 2 asin(2/3))/2π,
+    travel r.m.s. 30/√2 mm, travel used 30/60."""
+    time = np.arange(0.0, 10.0, 1e-4)
+    wave = np.sin(2 * np.pi * 2.0 * time)
+    histories = pd.DataFrame(
+        {"time_s": time, "front": 10.0 + 3.0 * wave, "rear": np.maximum(10.0 + 15.0 * wave, 0.0), "travel": 30 * wave}
+    )
+    record = {
+        "case": {"name": "sines"},
+        "windows": [{"name": "run", "start": 0.0, "end": 10.0}],
+        "channels": {"front": {"unit": "kN"}, "rear": {"unit": "kN"}, "travel": {"unit": "mm"}},
+    }
+    specs = [
+        MetricSpec(name="front_load", kind="road_holding", channels=("front",), quantity="load_ratio"),
+        MetricSpec(name="time_off", kind="road_holding", channels=("front", "rear"), quantity="time_off"),
+        MetricSpec(name="travel_rms", kind="road_holding", channels=("travel",), quantity="travel_rms"),
+        MetricSpec(name="used", kind="road_holding", channels=("travel",), quantity="travel_used", travel="60 mm"),
+    ]
+    metrics = case_metrics(histories, record, specs, case_extremes(histories, record)).set_index("metric")
+    assert metrics.loc["front_load", "value"] == pytest.approx(0.3 / np.sqrt(2), rel=1e-6)
+    assert metrics.loc["time_off", "value"] == pytest.approx(
+        10 * (np.pi - 2 * np.arcsin(2 / 3)) / (2 * np.pi), rel=1e-3
+    )
+    assert metrics.loc["time_off", "channel"] == "rear"
+    assert metrics.loc["travel_rms", "value"] == pytest.approx(0.030 / np.sqrt(2), rel=1e-6)
+    assert metrics.loc["used", "value"] == pytest.approx(0.5, rel=1e-6)
+    assert list(metrics.loc[["front_load", "time_off", "travel_rms", "used"], "unit"]) == ["-", "s", "m", "-"]
+
+
+def test_en12299_mean_comfort_of_blocks_by_hand():
+    """Vertical floor acceleration at 10 Hz whose amplitude steps up block by block (1, 2, ... 8 m/s² over 5 s
+    blocks), and a lateral one of 0.5 m/s² at 1 Hz: N_MV = 6 √(P95(Wd-blocks)² + P95(Wb-blocks)²), with the block
+    r.m.s. of a steady sine A |W(f)| / √2 and P95 of the 7 blocks after the first by linear interpolation."""
+    from vdstudy.comfort.weighting import WEIGHTINGS
+    from vdstudy.metrics.en12299 import comfort_scale
+
+    time = np.arange(0.0, 40.0, 1e-3)
+    steps = np.floor(time / 5.0) + 1.0
+    vertical = steps * np.sin(2 * np.pi * 10.0 * time)
+    lateral = 0.5 * np.sin(2 * np.pi * 1.0 * time)
+    histories = pd.DataFrame({"time_s": time, "floor_z": vertical, "floor_y": lateral})
+    record = {
+        "case": {"name": "blocks"},
+        "windows": [{"name": "late", "start": 5.0, "end": 40.0}],
+        "channels": {
+            "floor_z": {"unit": "m/s^2", "direction": [0, 0, 1]},
+            "floor_y": {"unit": "m/s^2", "direction": [0, 1, 0]},
+        },
+    }
+    spec = MetricSpec(name="nmv", kind="en12299", channels=("floor_y", "floor_z"))
+    metrics = case_metrics(histories, record, [spec], case_extremes(histories, record)).set_index("metric")
+    wb, wd = (abs(WEIGHTINGS[w].response(np.array([f]))[0]) for w, f in (("Wb", 10.0), ("Wd", 1.0)))
+    blocks = np.arange(2.0, 9.0) * wb / np.sqrt(2)  # the late window's blocks: amplitudes 2 ... 8
+    p95 = blocks[5] + 0.7 * (blocks[6] - blocks[5])  # rank 0.95 × 6 = 5.7
+    expected = 6 * np.sqrt(p95**2 + (0.5 * wd / np.sqrt(2)) ** 2)
+    # measured 2e-4: the filter's response to each step of the amplitude enters its block
+    assert metrics.loc["nmv", "value"] == pytest.approx(expected, rel=2e-3)
+    assert metrics.loc["nmv", "channel"] == "floor_y+floor_z"
+    assert [comfort_scale(n) for n in (0.5, 1.5, 3.0, 4.5, 7.0)] == [
+        "very comfortable",
+        "comfortable",
+        "medium",
+        "uncomfortable",
+        "very uncomfortable",
+    ]

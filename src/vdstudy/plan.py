@@ -11,6 +11,7 @@ from vdstudy.cases import Case, Offset, Window
 from vdstudy.excitations import excitation_module
 from vdstudy.excitations.initial_offset import free_oscillation
 from vdstudy.loading import LoadedStudy, load_study
+from vdstudy.metrics import check_metrics_plan
 from vdstudy.registry import resolve, study_kind
 
 # Check cases rerun a case with one numerical or modelling choice changed; their names carry a suffix.
@@ -118,6 +119,7 @@ def make_plan(path: str | Path) -> StudyPlan:
     plan = StudyPlan(loaded=loaded, cases=tuple(cases), duration=duration, windows=windows)
     if kind.check_plan is not None:
         resolve(kind.check_plan)(plan)
+    check_metrics_plan(plan)
     return plan
 
 

@@ -173,7 +173,10 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
 
 def _channel_info(vehicle: Vehicle, name: str) -> dict:
     channel = vehicle.channel(name)
-    return {"unit": channel.unit, "label": channel.label or name, "kind": channel.kind}
+    info = {"unit": channel.unit, "label": channel.label or name, "kind": channel.kind}
+    if channel.kind == "acceleration":  # comfort metrics weight it by its axis
+        info |= {"direction": list(channel.direction), "axes": channel.axes}
+    return info
 
 
 def write_case(histories: pd.DataFrame, record: dict, parquet: Path, record_path: Path) -> None:

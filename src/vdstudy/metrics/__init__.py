@@ -8,6 +8,7 @@ precision). A metric kind is one module of this package with
 - `OPTIONS`: the option keys of MetricSpec it takes (the core rejects the others);
 - `check(path, loaded, spec, key)`: raise InputError for a spec that does not fit the study (after the core
   checked that its channels are monitored and it gives only its options);
+- optionally `check_plan(path, plan, spec, key)`: the same for what needs the planned cases (their windows);
 - `compute(histories, record, spec)` → rows (channel, window, value, unit), one per window at least;
 
 and its name in METRICS (docs/extending.md, "How to add a metric"). The table is built by
@@ -22,7 +23,15 @@ from pathlib import Path
 from vdstudy.schema.checks import check_monitored
 from vdstudy.schema.errors import InputError
 
-METRICS = ("dynamic_coefficient", "iso2631")  # the metric kinds a study may ask for, each a module of this package
+# the metric kinds a study may ask for, each a module of this package
+METRICS = ("dynamic_coefficient", "iso2631", "en12299", "road_holding")
+
+
+def window_masks(time, windows) -> list:
+    """Which samples at `time` [s] lie in each window [start, end) of a case's record (the last window to the
+    end of the run)."""
+    last = len(windows) - 1
+    return [(time >= w["start"]) & ((time < w["end"]) | (k == last)) for k, w in enumerate(windows)]
 
 
 def metric_module(kind: str):
@@ -41,3 +50,11 @@ def check_metrics(path: Path, loaded) -> None:
         for option in sorted(set(spec.model_fields_set) - {"name", "kind", "channels"} - set(module.OPTIONS)):
             raise InputError(f"{path}: {key}.{option}: a metric of kind {spec.kind!r} takes no {option!r}")
         module.check(path, loaded, spec, key)
+
+
+def check_metrics_plan(plan) -> None:
+    """The metric kinds that need the planned cases check them."""
+    for k, spec in enumerate(plan.loaded.study.metrics):
+        module = metric_module(spec.kind)
+        if hasattr(module, "check_plan"):
+            module.check_plan(plan.loaded.path, plan, spec, f"metrics[{k}]")

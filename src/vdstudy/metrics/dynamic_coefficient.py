@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from vdstudy.metrics import window_masks
 from vdstudy.schema.errors import InputError
 
 OPTIONS = ()
@@ -28,10 +29,8 @@ def check(path: Path, loaded, spec, key: str) -> None:
             )
 
 
-def coefficient(histories, channel: str, window: dict, last: bool) -> float:
-    """max over the window's samples of |F(t) − F(0)| / |F(0)| of one channel."""
-    time = np.asarray(histories["time_s"])
-    inside = (time >= window["start"]) & ((time < window["end"]) | last)
+def coefficient(histories, channel: str, inside) -> float:
+    """max over the samples `inside` of |F(t) − F(0)| / |F(0)| of one channel."""
     series = np.asarray(histories[channel])
     return float(np.max(np.abs(series[inside] - series[0])) / abs(series[0]))
 
@@ -39,9 +38,9 @@ def coefficient(histories, channel: str, window: dict, last: bool) -> float:
 def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel of the maximum, window, K_dv, '-') for every window of the case."""
     rows = []
-    for k, window in enumerate(record["windows"]):
-        last = k == len(record["windows"]) - 1
-        values = [coefficient(histories, channel, window, last) for channel in spec.channels]
+    masks = window_masks(np.asarray(histories["time_s"]), record["windows"])
+    for window, inside in zip(record["windows"], masks, strict=True):
+        values = [coefficient(histories, channel, inside) for channel in spec.channels]
         largest = int(np.argmax(values))
         rows.append((spec.channels[largest], window["name"], values[largest], "-"))
     return rows

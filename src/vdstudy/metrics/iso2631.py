@@ -18,6 +18,7 @@ import numpy as np
 
 from vdstudy.comfort import iso2631
 from vdstudy.comfort.weighting import WEIGHTINGS, weigh
+from vdstudy.metrics import window_masks
 from vdstudy.schema.errors import InputError
 
 OPTIONS = ("quantity", "weighting", "factors")
@@ -31,17 +32,35 @@ def weightings(spec) -> tuple[str, ...]:
     return given * len(spec.channels) if len(given) == 1 else given
 
 
+def check_accelerations(path: Path, loaded, spec, key: str) -> None:
+    """The spec's channels are acceleration channels."""
+    for i, channel in enumerate(spec.channels):
+        if loaded.vehicle.channel(channel).kind != "acceleration":
+            raise InputError(
+                f"{path}: {key}.channels[{i}]: {channel!r} is not an acceleration channel; comfort is judged from "
+                "weighted accelerations"
+            )
+
+
+def weighted_channels(histories, record: dict, channels, names) -> tuple[np.ndarray, float, list[np.ndarray]]:
+    """(times [s], sample step [s], each channel in m/s² weighted by its weighting `names`) of one case."""
+    from vdstudy.units import si_factor
+
+    time = np.asarray(histories["time_s"])
+    step = float(time[1] - time[0])
+    weighted = [
+        weigh(np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]), step, name)
+        for c, name in zip(channels, names, strict=True)
+    ]
+    return time, step, weighted
+
+
 def check(path: Path, loaded, spec, key: str) -> None:
     """Acceleration channels, a known quantity, one known weighting (or one per channel) and one positive factor
     per channel; mtvv and crest_factor of one channel."""
     if spec.quantity not in QUANTITIES:
         raise InputError(f"{path}: {key}.quantity: {spec.quantity!r} is not one of {list(QUANTITIES)}")
-    for i, channel in enumerate(spec.channels):
-        if loaded.vehicle.channel(channel).kind != "acceleration":
-            raise InputError(
-                f"{path}: {key}.channels[{i}]: {channel!r} is not an acceleration channel; ISO 2631-1 weights "
-                "accelerations"
-            )
+    check_accelerations(path, loaded, spec, key)
     if spec.quantity in SINGLE_CHANNEL and len(spec.channels) != 1:
         raise InputError(f"{path}: {key}.channels: {spec.quantity} is of one channel, got {len(spec.channels)}")
     names = weightings(spec)
@@ -59,20 +78,11 @@ def check(path: Path, loaded, spec, key: str) -> None:
 
 def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel(s), window, value, unit) for every window of the case."""
-    from vdstudy.units import si_factor
-
-    time = np.asarray(histories["time_s"])
-    step = float(time[1] - time[0])
-    weighted = [
-        weigh(np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]), step, name)
-        for c, name in zip(spec.channels, weightings(spec), strict=True)
-    ]
+    time, step, weighted = weighted_channels(histories, record, spec.channels, weightings(spec))
     factors = spec.factors or (1.0,) * len(spec.channels)
     label, unit = "+".join(spec.channels), QUANTITIES[spec.quantity]
     rows = []
-    for k, window in enumerate(record["windows"]):
-        last = k == len(record["windows"]) - 1
-        inside = (time >= window["start"]) & ((time < window["end"]) | last)
+    for window, inside in zip(record["windows"], window_masks(time, record["windows"]), strict=True):
         parts = [a[inside] for a in weighted]
         rows.append((label, window["name"], _value(spec.quantity, parts, step, factors), unit))
     return rows

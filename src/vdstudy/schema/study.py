@@ -167,18 +167,28 @@ class ChannelGroup(Strict):
 class MetricSpec(Strict):
     """A per-case metric the study asks for (vdstudy.metrics): `dynamic_coefficient` = the coefficient of
     vertical dynamics K_dv of force channels per window, max over the channels of |F − F_static| / F_static;
-    `iso2631` = a comfort quantity of frequency-weighted accelerations (ISO 2631-1). The options after
-    `channels` belong to the kinds that name them (each kind's OPTIONS)."""
+    `iso2631` = a comfort quantity of frequency-weighted accelerations (ISO 2631-1); `road_holding` = the dynamic
+    wheel-load ratio, time off the road or suspension travel. The options after `channels` belong to the kinds
+    that name them (each kind's OPTIONS)."""
 
     name: str = Field(description="its name in metrics.csv and the reports, e.g. 'kdv'")
-    kind: str = Field(description="the metric kind, one of vdstudy.metrics.METRICS: dynamic_coefficient, iso2631")
+    kind: str = Field(
+        description="the metric kind, one of vdstudy.metrics.METRICS: dynamic_coefficient, iso2631, en12299, road_holding"
+    )
     channels: tuple[str, ...] = Field(min_length=1)
-    quantity: str | None = Field(default=None, description="iso2631: a_w, mtvv, vdv or crest_factor")
+    quantity: str | None = Field(
+        default=None,
+        description="iso2631: a_w, mtvv, vdv or crest_factor; road_holding: load_ratio, time_off, travel_rms or "
+        "travel_used",
+    )
     weighting: str | tuple[str, ...] | None = Field(
         default=None, description="iso2631: the frequency weighting (Wk, Wd, Wc, We, Wf, Wb), or one per channel"
     )
     factors: tuple[float, ...] | None = Field(
         default=None, description="iso2631: the multiplying factor k of each channel (default 1)"
+    )
+    travel: Length | None = Field(
+        default=None, description="road_holding travel_used: the travel from static to the stop"
     )
 
 
