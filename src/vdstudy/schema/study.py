@@ -173,7 +173,7 @@ class MetricSpec(Strict):
 
     name: str = Field(description="its name in metrics.csv and the reports, e.g. 'kdv'")
     kind: str = Field(
-        description="the metric kind, one of vdstudy.metrics.METRICS: dynamic_coefficient, iso2631, en12299, road_holding"
+        description="the metric kind (vdstudy.metrics.METRICS): dynamic_coefficient, iso2631, en12299, road_holding"
     )
     channels: tuple[str, ...] = Field(min_length=1)
     quantity: str | None = Field(
