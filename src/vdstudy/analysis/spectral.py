@@ -117,7 +117,8 @@ def _road_columns(system: VehicleSystem, x0: np.ndarray) -> np.ndarray:
         de = np.zeros_like(e0)
         de[2 * n + nz + k] = STEP
         change = (forces.network.evaluate(e0 + de) - forces.network.evaluate(e0 - de)) / (2 * STEP)
-        columns.append(np.concatenate([np.zeros(nq), np.linalg.solve(mass, minus_rows_transposed @ change[:n]), change[n:]]))
+        v_dot = np.linalg.solve(mass, minus_rows_transposed @ change[:n])
+        columns.append(np.concatenate([np.zeros(nq), v_dot, change[n:]]))
     return np.column_stack(columns) if columns else np.zeros((x0.size, 0))
 
 
@@ -145,7 +146,9 @@ def _differences(function, x0: np.ndarray, inputs: int) -> tuple[np.ndarray, np.
 
     unit_x, unit_u = np.eye(x0.size) * STEP, np.eye(inputs) * STEP
     cx = np.column_stack([column(unit_x[i], np.zeros(inputs)) for i in range(x0.size)])
-    du = np.column_stack([column(np.zeros(x0.size), unit_u[k]) for k in range(inputs)]) if inputs else np.zeros((y0.size, 0))
+    du = np.zeros((y0.size, 0))
+    if inputs:
+        du = np.column_stack([column(np.zeros(x0.size), unit_u[k]) for k in range(inputs)])
     return y0, cx, du
 
 
