@@ -795,6 +795,20 @@ def test_en12299_on_a_case_too_short_for_one_5_s_block(tmp_path):
     ), str(caught.value)
 
 
+def test_the_spectral_method_on_an_obstacle_track(tmp_path):
+    metric = {"name": "load", "kind": "spectral", "channels": ["tire_force"], "quantity": "load_ratio"}
+    message = (
+        "metrics[0].kind: the spectral method needs a stationary random_track excitation, the study has obstacle_track"
+    )
+    _study_error(tmp_path, _study(metrics=[metric]), message)
+
+
+def test_a_spectral_rms_of_two_channels(tmp_path):
+    metric = {"name": "rms", "kind": "spectral", "channels": ["tire_force", "suspension_deflection"], "quantity": "rms"}
+    road = {"kind": "random_track", "psd": "iso8608", "profile_class": "B", "seed": 1, "length": "200 m"}
+    _study_error(tmp_path, _study(metrics=[metric], excitation=road), "metrics[0]: rms is of one channel")
+
+
 def test_road_holding_on_channels_of_the_wrong_kind(tmp_path):
     metric = {"name": "load", "kind": "road_holding", "channels": ["suspension_deflection"], "quantity": "load_ratio"}
     message = "metrics[0].channels[0]: load_ratio needs the force of a tire_contact element; 'suspension_deflection'"

@@ -10,7 +10,7 @@ import yaml
 
 from tests.conftest import ROOT
 from tests.test_physics_quarter_car import CS, CT, KS, KT, MS, MU
-from vdstudy.analysis.spectral import band_frequencies, linear_model, mean_square, relative_scatter, road_psd_in_time
+from vdstudy.analysis.spectral import band_frequencies, linear_model, road_psd_in_time
 from vdstudy.excitations.irregularities import iso_8608_psd
 from vdstudy.excitations.tracks import LEFT, RIGHT
 from vdstudy.model.statics import solve_static_equilibrium
@@ -68,18 +68,12 @@ def test_the_quarter_cars_frequency_responses_are_those_written_out_by_hand(writ
     assert model.static[channels.index("tire_force")] == pytest.approx((MS + MU) * G / 1e3, rel=1e-9)
 
 
-@pytest.mark.slow
-def test_on_an_iso_8608_road_the_time_domain_agrees_with_both_spectral_computations(write_yaml):
-    """Class C road at 72 km/h over 1 km: a_w (Wk) of the body and the tire-load ratio σ(F − F_static)/F_static
-    of the simulated case against the tool's spectral values and the hand-written ones, within the expected
-    scatter of a time-domain r.m.s. over that window; the two spectral values within 1e-4."""
-    from vdstudy.comfort.iso2631 import weighted_rms
-    from vdstudy.comfort.weighting import WEIGHTINGS, weigh
-    from vdstudy.plan import make_plan
-    from vdstudy.simulate import run_case
-
-    band = {"shortest_wavelength": "0.5 m", "longest_wavelength": "100 m"}
-    study = write_yaml(
+def _study_on_a_class_c_road(write_yaml, length="1000 m"):
+    """The quarter car with an accelerometer on an ISO 8608 class C road at 72 km/h, its comfort and road-holding
+    metrics in the time domain (iso2631, road_holding) and by the frequency-domain method (spectral)."""
+    comfort = {"channels": ["body_z"], "quantity": "a_w", "weighting": "Wk"}
+    load = {"channels": ["tire_force"], "quantity": "load_ratio"}
+    return write_yaml(
         "study.yaml",
         {
             "title": "quarter car on an ISO 8608 class C road",
@@ -91,44 +85,72 @@ def test_on_an_iso_8608_road_the_time_domain_agrees_with_both_spectral_computati
                 "psd": "iso8608",
                 "profile_class": "C",
                 "seed": 7,
-                "length": "1000 m",
+                "length": length,
                 "fade_in": "20 m",
-                **band,
+                "shortest_wavelength": "0.5 m",
+                "longest_wavelength": "100 m",
             },
             "channels": ["body_z", "tire_force"],
+            "metrics": [
+                {"name": "a_w", "kind": "iso2631", **comfort},
+                {"name": "a_w_spectral", "kind": "spectral", **comfort},
+                {"name": "load", "kind": "road_holding", **load},
+                {"name": "load_spectral", "kind": "spectral", **load},
+            ],
         },
     )
-    plan = make_plan(study)
+
+
+@pytest.mark.slow
+def test_on_an_iso_8608_road_the_time_domain_agrees_with_both_spectral_computations(write_yaml):
+    """Class C road at 72 km/h over 1 km: a_w (Wk) of the body and the tire-load ratio σ(F − F_static)/F_static
+    of the simulated case (metrics iso2631 and road_holding) against the tool's spectral values (metric spectral)
+    and the hand-written ones, within the expected scatter of a time-domain r.m.s. over the window; the two
+    spectral values within 1e-4."""
+    from vdstudy.analysis.extremes import case_extremes
+    from vdstudy.comfort.weighting import WEIGHTINGS
+    from vdstudy.metrics.table import case_metrics
+    from vdstudy.plan import make_plan
+    from vdstudy.simulate import run_case
+
+    plan = make_plan(_study_on_a_class_c_road(write_yaml))
     histories, record = run_case(plan, plan.cases[0])
     assert record["tire_lift_off"]["tire"]["lift_offs"] == 0  # the linear model holds
-    window = record["windows"][0]
-    time = histories["time_s"].to_numpy()
-    late = time >= window["start"]
-    step, duration, speed = time[1] - time[0], window["end"] - window["start"], plan.loaded.study.speed
-    a_w_time = weighted_rms(weigh(histories["body_z"].to_numpy(), step, "Wk")[late])
-    force = histories["tire_force"].to_numpy()
-    ratio_time = np.std(force[late] - force[0]) / force[0]
+    specs = plan.loaded.study.metrics
+    value = case_metrics(histories, record, specs, case_extremes(histories, record)).set_index("metric")["value"]
 
+    speed = plan.loaded.study.speed
     frequency = band_frequencies(speed, 0.5, 100.0)
     road = road_psd_in_time(lambda omega: iso_8608_psd(omega, "C"), frequency, speed)
-    system = build_system(load_vehicle(quarter_car_with_accelerometer(write_yaml)))
-    model = linear_model(system, solve_static_equilibrium(system).q, ("body_z", "tire_force"))
-    psd = model.output_psd(frequency, speed, road, same_tracks=False)
-    weighting = np.abs(WEIGHTINGS["Wk"].response(frequency)) ** 2
-    a_w_psd = psd[0] * weighting
-    a_w_spectral = np.sqrt(mean_square(a_w_psd, frequency))
-    ratio_spectral = np.sqrt(mean_square(psd[1], frequency)) / model.static[1]
-
     hand = by_hand(frequency)
+    weighting = np.abs(WEIGHTINGS["Wk"].response(frequency)) ** 2
     a_w_hand = np.sqrt(np.trapezoid(np.abs(hand["body_z"]) ** 2 * weighting * road, frequency))
     ratio_hand = np.sqrt(np.trapezoid(np.abs(hand["tire_force"]) ** 2 * road, frequency)) / ((MS + MU) * G / 1e3)
-    assert a_w_spectral == pytest.approx(a_w_hand, rel=1e-4)
-    assert ratio_spectral == pytest.approx(ratio_hand, rel=1e-4)
+    assert value["a_w_spectral"] == pytest.approx(a_w_hand, rel=1e-4)
+    assert value["load_spectral"] == pytest.approx(ratio_hand, rel=1e-4)
 
-    scatter_a_w = relative_scatter(a_w_psd, frequency, duration)
-    scatter_ratio = relative_scatter(psd[1], frequency, duration)
+    scatter_a_w = record["spectral"]["a_w_spectral"]["scatter"]["run"]
+    scatter_ratio = record["spectral"]["load_spectral"]["scatter"]["run"]
     # a Gaussian road would scatter by 1.9 % (a_w) and 1.7 % (ratio) over this window; measured 0.013 % and 0.06 %:
     # the profile has the PSD's exact amplitudes with random phases, and the window covers nearly its period
-    assert a_w_time == pytest.approx(a_w_spectral, rel=min(3 * scatter_a_w, 0.005))
-    assert ratio_time == pytest.approx(ratio_spectral, rel=min(3 * scatter_ratio, 0.005))
     assert 0.01 < scatter_a_w < 0.03 and 0.01 < scatter_ratio < 0.03
+    assert value["a_w"] == pytest.approx(value["a_w_spectral"], rel=min(3 * scatter_a_w, 0.005))
+    assert value["load"] == pytest.approx(value["load_spectral"], rel=min(3 * scatter_ratio, 0.005))
+
+
+def test_the_spectral_value_is_not_given_when_a_tire_lifts_off(write_yaml):
+    """The linear model holds only with every tire on the road: a case whose tire lifted off gets NaN and why."""
+    from vdstudy.metrics.spectral import evaluate
+    from vdstudy.plan import make_plan
+
+    plan = make_plan(_study_on_a_class_c_road(write_yaml))
+    system = build_system(plan.loaded.vehicle)
+    specs = [m for m in plan.loaded.study.metrics if m.kind == "spectral"]
+    q_static = solve_static_equilibrium(system).q
+    args = (system, q_static, specs, plan.loaded.study.excitation, plan.loaded.study.speed, plan.cases[0].windows)
+    on_the_road = evaluate(*args, {"tire": 0})
+    assert all(np.isfinite(entry["value"]) and "invalid" not in entry for entry in on_the_road.values())
+    lifted = evaluate(*args, {"tire": 3})
+    for entry in lifted.values():
+        assert np.isnan(entry["value"])
+        assert entry["invalid"].startswith("tires lifted off in the time domain (tire 3 times)")

@@ -141,6 +141,7 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     check_finite(times, np.array(list(values.values())), list(values), "channel")
     deflection, _, force = elements
     lift_off = tire_lift_off(system, times, force)
+    spectral = _spectral(system, q_static, study, speed, windows, lift_off) if not static else {}
     histories = pd.DataFrame({"time_s": times, **values})
     deviation = None if static else states[: system.nq] - q_static[:, None]
     implausible = plausibility.findings(system, times, deflection, force, deviation)
@@ -158,6 +159,7 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
         "solver": {**study.solver.model_dump(), "accuracy": case.accuracy, "output_step": case.output_step},
         "kinematics": case.kinematics,
         "tire_lift_off": lift_off,
+        **({"spectral": spectral} if spectral else {}),
         "static_equilibrium": statics,
         "statistics": {
             **statistics,
@@ -169,6 +171,17 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
         "inputs_hash": plan.inputs_hash(case),
     }
     return histories, record
+
+
+def _spectral(system: VehicleSystem, q_static, study, speed, windows, lift_off: dict) -> dict:
+    """The study's spectral metrics of this case (vdstudy.metrics.spectral), {} if it asks for none."""
+    specs = [spec for spec in study.metrics if spec.kind == "spectral"]
+    if not specs:
+        return {}
+    from vdstudy.metrics.spectral import evaluate
+
+    lifted_off = {tire: entry["lift_offs"] for tire, entry in lift_off.items()}
+    return evaluate(system, q_static, specs, study.excitation, speed, windows, lifted_off)
 
 
 def _channel_info(vehicle: Vehicle, name: str) -> dict:

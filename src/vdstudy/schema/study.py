@@ -167,22 +167,25 @@ class ChannelGroup(Strict):
 class MetricSpec(Strict):
     """A per-case metric the study asks for (vdstudy.metrics): `dynamic_coefficient` = the coefficient of
     vertical dynamics K_dv of force channels per window, max over the channels of |F − F_static| / F_static;
-    `iso2631` = a comfort quantity of frequency-weighted accelerations (ISO 2631-1); `road_holding` = the dynamic
-    wheel-load ratio, time off the road or suspension travel. The options after `channels` belong to the kinds
-    that name them (each kind's OPTIONS)."""
+    `iso2631` = a comfort quantity of frequency-weighted accelerations (ISO 2631-1); `en12299` = the mean comfort
+    N_MV of rail vehicles; `road_holding` = the dynamic wheel-load ratio, time off the road or suspension travel;
+    `spectral` = the frequency-domain value of a r.m.s., a_w or load ratio on a random road. The options after
+    `channels` belong to the kinds that name them (each kind's OPTIONS)."""
 
     name: str = Field(description="its name in metrics.csv and the reports, e.g. 'kdv'")
     kind: str = Field(
-        description="the metric kind (vdstudy.metrics.METRICS): dynamic_coefficient, iso2631, en12299, road_holding"
+        description="the metric kind (vdstudy.metrics.METRICS): dynamic_coefficient, iso2631, en12299, road_holding, "
+        "spectral"
     )
     channels: tuple[str, ...] = Field(min_length=1)
     quantity: str | None = Field(
         default=None,
         description="iso2631: a_w, mtvv, vdv or crest_factor; road_holding: load_ratio, time_off, travel_rms or "
-        "travel_used",
+        "travel_used; spectral: rms, a_w or load_ratio",
     )
     weighting: str | tuple[str, ...] | None = Field(
-        default=None, description="iso2631: the frequency weighting (Wk, Wd, Wc, We, Wf, Wb), or one per channel"
+        default=None,
+        description="iso2631, spectral: the frequency weighting (Wk, Wd, Wc, We, Wf, Wb), or one per channel",
     )
     factors: tuple[float, ...] | None = Field(
         default=None, description="iso2631: the multiplying factor k of each channel (default 1)"
