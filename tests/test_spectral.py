@@ -129,8 +129,8 @@ def test_on_an_iso_8608_road_the_time_domain_agrees_with_both_spectral_computati
     assert value["a_w_spectral"] == pytest.approx(a_w_hand, rel=1e-4)
     assert value["load_spectral"] == pytest.approx(ratio_hand, rel=1e-4)
 
-    scatter_a_w = record["spectral"]["a_w_spectral"]["scatter"]["run"]
-    scatter_ratio = record["spectral"]["load_spectral"]["scatter"]["run"]
+    scatter_a_w = record["spectral"]["metrics"]["a_w_spectral"]["scatter"]["run"]
+    scatter_ratio = record["spectral"]["metrics"]["load_spectral"]["scatter"]["run"]
     # a Gaussian road would scatter by 1.9 % (a_w) and 1.7 % (ratio) over this window; measured 0.013 % and 0.06 %:
     # the profile has the PSD's exact amplitudes with random phases, and the window covers nearly its period
     assert 0.01 < scatter_a_w < 0.03 and 0.01 < scatter_ratio < 0.03
@@ -148,9 +148,9 @@ def test_the_spectral_value_is_not_given_when_a_tire_lifts_off(write_yaml):
     specs = [m for m in plan.loaded.study.metrics if m.kind == "spectral"]
     q_static = solve_static_equilibrium(system).q
     args = (system, q_static, specs, plan.loaded.study.excitation, plan.loaded.study.speed, plan.cases[0].windows)
-    on_the_road = evaluate(*args, {"tire": 0})
+    on_the_road = evaluate(*args, {"tire": 0})["metrics"]
     assert all(np.isfinite(entry["value"]) and "invalid" not in entry for entry in on_the_road.values())
-    lifted = evaluate(*args, {"tire": 3})
+    lifted = evaluate(*args, {"tire": 3})["metrics"]
     for entry in lifted.values():
         assert np.isnan(entry["value"])
         assert entry["invalid"].startswith("tires lifted off in the time domain (tire 3 times)")

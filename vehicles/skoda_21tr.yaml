@@ -231,6 +231,38 @@ channels:
     label: left rear
   - {name: tire_force_front_right, kind: element_force, element: tire_front_right, unit: kN, label: right front tire}
   - {name: tire_force_rear_right, kind: element_force, element: tire_rear_right_outer, unit: kN, label: right rear outer tire}
+  - {name: tire_force_front_left, kind: element_force, element: tire_front_left, unit: kN, label: left front tire}
+  - {name: tire_force_rear_left, kind: element_force, element: tire_rear_left_outer, unit: kN, label: left rear outer tire}
+  # Accelerations for ride comfort (ISO 2631-1, EN 12299), vertical in world axes.
+  - name: driver_seat
+    kind: acceleration
+    at: {body: front_body, point: [1.9 m, 0.75 m, 1.3 m]}
+    unit: m/s^2
+    label: driver's seat
+    source: "estimated: driver's seat of a 12 m low-floor bus, left of the centre line behind the front door"
+  - name: rear_seat
+    kind: acceleration
+    at: {body: rear_body, point: [-8.4 m, -0.7 m, 1.6 m]}
+    unit: m/s^2
+    label: rear passenger seat
+    source: "estimated: a seat on the raised rear platform, 2.5 m behind the rear axle"
+  - name: floor_rear_x
+    kind: acceleration
+    at: {body: rear_body, point: [-5.9 m, 0 m, 0.9 m]}
+    direction: [1, 0, 0]
+    unit: m/s^2
+    label: floor over the rear axle, longitudinal
+  - name: floor_rear_y
+    kind: acceleration
+    at: {body: rear_body, point: [-5.9 m, 0 m, 0.9 m]}
+    direction: [0, 1, 0]
+    unit: m/s^2
+    label: floor over the rear axle, lateral
+  - name: floor_rear_z
+    kind: acceleration
+    at: {body: rear_body, point: [-5.9 m, 0 m, 0.9 m]}
+    unit: m/s^2
+    label: floor over the rear axle, vertical
 parameter_groups:
   - name: Sha_front
     description: front shock absorbers' force-velocity laws

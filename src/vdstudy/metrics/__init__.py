@@ -10,6 +10,8 @@ precision). A metric kind is one module of this package with
   checked that its channels are monitored and it gives only its options);
 - optionally `check_plan(path, plan, spec, key)`: the same for what needs the planned cases (their windows);
 - `compute(histories, record, spec)` → rows (channel, window, value, unit), one per window at least;
+- `describe(spec)`: what it is in words, with the standard and edition it follows (the reports show it);
+- optionally `words(spec, value)`: the standard's words for a value (a comfort reaction), or None;
 
 and its name in METRICS (docs/extending.md, "How to add a metric"). The table is built by
 vdstudy.metrics.table.
@@ -58,3 +60,14 @@ def check_metrics_plan(plan) -> None:
         module = metric_module(spec.kind)
         if hasattr(module, "check_plan"):
             module.check_plan(plan.loaded.path, plan, spec, f"metrics[{k}]")
+
+
+def description(spec) -> str:
+    """What the metric `spec` is, in words (its kind's `describe`)."""
+    return metric_module(spec.kind).describe(spec)
+
+
+def value_words(spec, value: float) -> str | None:
+    """The standard's words for a value of the metric `spec`, None where its kind has none."""
+    words = getattr(metric_module(spec.kind), "words", None)
+    return words(spec, value) if words is not None and value == value else None

@@ -29,6 +29,11 @@ def check(path: Path, loaded, spec, key: str) -> None:
             )
 
 
+def describe(spec) -> str:
+    """What the metric is, in words, for the report."""
+    return "coefficient of vertical dynamics K_dv = max |F − F_static| / F_static over " + ", ".join(spec.channels)
+
+
 def coefficient(histories, channel: str, inside) -> float:
     """max over the samples `inside` of |F(t) − F(0)| / |F(0)| of one channel."""
     series = np.asarray(histories[channel])

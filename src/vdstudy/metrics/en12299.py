@@ -27,6 +27,16 @@ BLOCK = 5.0  # [s]
 SCALE = ((1.0, "very comfortable"), (2.0, "comfortable"), (4.0, "medium"), (5.0, "uncomfortable"))
 
 
+def describe(spec) -> str:
+    return "EN 12299:2009 mean comfort N_MV, standard method (5 s blocks, P95; Wb vertical, Wd horizontal), of " + (
+        ", ".join(spec.channels)
+    )
+
+
+def words(spec, value: float) -> str:
+    return comfort_scale(value)
+
+
 def axis_weighting(direction) -> str:
     """Wb for a channel along the vertical (within 45°), Wd for a horizontal one."""
     return "Wb" if abs(direction[2]) > np.sqrt(0.5) else "Wd"

@@ -32,6 +32,30 @@ def weightings(spec) -> tuple[str, ...]:
     return given * len(spec.channels) if len(given) == 1 else given
 
 
+WORDS = {
+    "a_w": "weighted r.m.s. a_w",
+    "vdv": "vibration dose value",
+    "mtvv": "maximum transient vibration value",
+    "crest_factor": "crest factor",
+}
+
+
+def describe(spec) -> str:
+    """What the metric is, in words: the standard, the quantity, the channels, their weightings and factors."""
+    names = weightings(spec)
+    factors = spec.factors or (1.0,) * len(spec.channels)
+    parts = [
+        f"{c} ({w}{'' if k == 1 else f', k = {k:g}'})" for c, w, k in zip(spec.channels, names, factors, strict=True)
+    ]
+    combined = " combined as a_v" if spec.quantity == "a_w" and len(spec.channels) > 1 else ""
+    return f"ISO 2631-1:1997 {WORDS[spec.quantity]}{combined} of " + ", ".join(parts)
+
+
+def words(spec, value: float) -> str | None:
+    """ISO 2631-1 Annex C's likely reaction to an a_w (public transport), None for the other quantities."""
+    return iso2631.comfort_reaction(value) if spec.quantity == "a_w" else None
+
+
 def check_accelerations(path: Path, loaded, spec, key: str) -> None:
     """The spec's channels are acceleration channels."""
     for i, channel in enumerate(spec.channels):

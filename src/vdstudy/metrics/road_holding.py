@@ -5,9 +5,10 @@ window (the largest over the metric's channels; the row names the channel where 
   standard deviation over the window's samples and F_static the force at t = 0 (every run starts from the
   static equilibrium);
 - `time_off` [s] of tire-force channels: the time the tire carries no load (F ≤ 0) in the window;
-- `travel_rms` [m] of deflection channels: the r.m.s. of the deflection from static equilibrium;
-- `travel_used` [-] of deflection channels: max |deflection| over the available travel from static to the stop,
-  the option `travel` (the same in compression and rebound).
+- `travel_rms` [m] of element-deflection or relative-displacement channels: the r.m.s. of the travel from
+  static equilibrium;
+- `travel_used` [-] of the same channels: max |travel| over the available travel from static to the stop, the
+  option `travel` (the same in compression and rebound).
 """
 
 from __future__ import annotations
@@ -21,12 +22,26 @@ from vdstudy.schema.errors import InputError
 
 OPTIONS = ("quantity", "travel")
 QUANTITIES = {"load_ratio": "-", "time_off": "s", "travel_rms": "m", "travel_used": "-"}
+TRAVEL = ("element_deflection", "relative_displacement")  # channels of a travel: displacements from static
 CHANNEL_KIND = {
-    "load_ratio": "element_force",
-    "time_off": "element_force",
-    "travel_rms": "element_deflection",
-    "travel_used": "element_deflection",
+    "load_ratio": ("element_force",),
+    "time_off": ("element_force",),
+    "travel_rms": TRAVEL,
+    "travel_used": TRAVEL,
 }
+
+
+WORDS = {
+    "load_ratio": "dynamic tire-load ratio σ(F − F_static) / F_static",
+    "time_off": "time off the road [s]",
+    "travel_rms": "r.m.s. suspension travel [m]",
+    "travel_used": "share of the available travel used",
+}
+
+
+def describe(spec) -> str:
+    travel = f" (available travel {spec.travel * 1e3:g} mm)" if spec.travel is not None else ""
+    return f"{WORDS[spec.quantity]}{travel}, the largest of " + ", ".join(spec.channels)
 
 
 def check(path: Path, loaded, spec, key: str) -> None:
@@ -38,8 +53,10 @@ def check(path: Path, loaded, spec, key: str) -> None:
     for i, name in enumerate(spec.channels):
         channel = loaded.vehicle.channel(name)
         tire = channel.kind == "element_force" and loaded.vehicle.element(channel.element).kind == "tire_contact"
-        if channel.kind != wanted or (wanted == "element_force" and not tire):
-            what = "the force of a tire_contact element" if wanted == "element_force" else "an element deflection"
+        if channel.kind not in wanted or (channel.kind == "element_force" and not tire):
+            what = (
+                "the force of a tire_contact element" if wanted != TRAVEL else "a deflection or relative displacement"
+            )
             raise InputError(f"{path}: {key}.channels[{i}]: {spec.quantity} needs {what}; {name!r} is not one")
     if (spec.quantity == "travel_used") != (spec.travel is not None):
         raise InputError(f"{path}: {key}.travel: give the available travel for travel_used, and only for it")

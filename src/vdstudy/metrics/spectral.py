@@ -10,7 +10,8 @@ window, since the response is stationary:
   several channels combine to a_v = (Σ k² a_w²)^½);
 - `load_ratio` [-]: the dynamic tire-load ratio σ_F / F_static of tire-force channels, the largest.
 
-The record also holds, per window, the expected relative scatter of the time-domain r.m.s. over that window
+The record also holds the channels' responses to the road (for the report's plots) and, per window, the expected
+relative scatter of the time-domain r.m.s. over that window
 (vdstudy.analysis.spectral.relative_scatter). Where a tire of the case lifted off in the time domain the linear
 model does not hold: the value is NaN and the record says why.
 """
@@ -25,6 +26,20 @@ from vdstudy.schema.errors import InputError
 
 OPTIONS = ("quantity", "weighting", "factors")
 QUANTITIES = ("rms", "a_w", "load_ratio")
+
+
+def describe(spec) -> str:
+    """The same quantity as its time-domain kind, by the frequency-domain method."""
+    what = (
+        iso2631.describe(spec)
+        if spec.quantity == "a_w"
+        else (road_holding.describe(spec) if spec.quantity == "load_ratio" else f"r.m.s. of {spec.channels[0]}")
+    )
+    return f"frequency-domain method (linear model about rest, the road's PSD): {what}"
+
+
+def words(spec, value: float) -> str | None:
+    return iso2631.words(spec, value)
 
 
 def check(path: Path, loaded, spec, key: str) -> None:
@@ -45,9 +60,14 @@ def check(path: Path, loaded, spec, key: str) -> None:
         raise InputError(f"{path}: {key}: rms is of one channel, without weighting or factors")
 
 
+RESPONSE_POINTS = 200  # frequencies of the responses kept in the record for the report's plots
+
+
 def evaluate(system, q_static, specs, track, speed: float, windows, lifted_off: dict) -> dict:
-    """{spec name: {channel, value, unit, scatter: {window: relative scatter}, and `invalid` (why) if a tire lifted
-    off}} of the case; `track` the study's RandomTrack, `windows` the case's, `lifted_off` {tire: lift-offs}."""
+    """{"metrics": {spec name: {channel, value, unit, scatter: {window: relative scatter}, and `invalid` (why) if a
+    tire lifted off}}, "response": {frequency_hz, unit per channel, and per channel the magnitude of its response
+    to the road, √(S_y / S_r) in channel unit per metre}} of the case; `track` the study's RandomTrack, `windows`
+    the case's, `lifted_off` {tire: lift-offs}."""
     import numpy as np
 
     from vdstudy.analysis import spectral
@@ -97,10 +117,16 @@ def evaluate(system, q_static, specs, track, speed: float, windows, lifted_off: 
                 + "): the linear model of the frequency-domain method does not hold",
             }
         result[spec.name] = entry
-    return result
+    kept = np.linspace(0, frequency.size - 1, RESPONSE_POINTS).round().astype(int)
+    response = {
+        "frequency_hz": frequency[kept].tolist(),
+        "units": {c: system.vehicle.channel(c).unit for c in channels},
+        "channels": {c: np.sqrt(output[c][kept] / road[kept]).tolist() for c in channels},
+    }
+    return {"metrics": result, "response": response}
 
 
 def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel, window, value, unit) for every window: the value the simulate job stored in the record."""
-    entry = record["spectral"][spec.name]
+    entry = record["spectral"]["metrics"][spec.name]
     return [(entry["channel"], w["name"], entry["value"], entry["unit"]) for w in record["windows"]]

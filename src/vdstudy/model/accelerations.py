@@ -1,15 +1,14 @@
 """Acceleration channels: the absolute acceleration of body points from the plant's own accelerations.
 
-At every sample the diagram's time derivative gives the generalized accelerations v̇ (the force system and the
-road at that time), and the point's acceleration in the world is a_P = J_P(q) v̇ + J̇_P(q, v) v (Drake's
-translational Jacobian and bias acceleration), projected on the channel's direction: fixed in the world, or
-fixed in the body and turning with it. No positions are differentiated.
+At every sample the plant's forward dynamics under the force system's forces and the road at that time give each
+body's spatial acceleration (Drake's EvalBodySpatialAccelerationInWorld), and a point P fixed on body B
+accelerates as a_P = a_Bo + α × r + ω × (ω × r), r = p_BoP in world axes, projected on the channel's direction:
+fixed in the world, or fixed in the body and turning with it. No positions are differentiated.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from vdstudy.model.system import VehicleSystem
 
@@ -17,25 +16,28 @@ from vdstudy.model.system import VehicleSystem
 def point_accelerations(system: VehicleSystem, channels, times: np.ndarray, states: np.ndarray) -> dict:
     """{name: acceleration [m/s²] at each sample} of the AccelerationChannel `channels`; `states` is [q; v; z] ×
     samples at `times` [s]."""
-    plant, model, nq = system.plant, system.plant_model, system.nq
+    plant, model = system.plant, system.plant_model
     context = system.diagram.CreateDefaultContext()
     plant_context = plant.GetMyContextFromRoot(context)
-    world = plant.world_frame()
-    points = [
-        (model.frame(c.at.body), (np.asarray(c.at.point) - model.origin(c.at.body)).reshape(3, 1), c) for c in channels
-    ]
-    out = {c.name: np.empty(times.size) for c in channels}
+    bodies = list(dict.fromkeys(c.at.body for c in channels))
+    index = {body: k for k, body in enumerate(bodies)}
+    drake_bodies = [plant.GetBodyByName(body) for body in bodies]
+    # per sample and body: rotation R_WB (3 × 3), angular velocity ω and acceleration α, origin acceleration a_Bo
+    rotation = np.empty((times.size, len(bodies), 3, 3))
+    kinematics = np.empty((times.size, len(bodies), 3, 3))  # rows: ω, α, a_Bo
     for j, t in enumerate(times):
-        v_dot = system.state_derivatives(context, states[:, j], float(t))[nq : 2 * nq]
-        for frame, p_BoP_B, channel in points:
-            jacobian = plant.CalcJacobianTranslationalVelocity(
-                plant_context, JacobianWrtVariable.kV, frame, p_BoP_B, world, world
-            )
-            bias = plant.CalcBiasTranslationalAcceleration(
-                plant_context, JacobianWrtVariable.kV, frame, p_BoP_B, world, world
-            )[:, 0]
-            direction = np.asarray(channel.direction)
-            if channel.axes == "body":
-                direction = frame.CalcRotationMatrixInWorld(plant_context).matrix() @ direction
-            out[channel.name][j] = direction @ (jacobian @ v_dot + bias)
+        system.set_state(context, states[:, j], float(t))
+        for k, body in enumerate(drake_bodies):
+            rotation[j, k] = plant.EvalBodyPoseInWorld(plant_context, body).rotation().matrix()
+            kinematics[j, k, 0] = plant.EvalBodySpatialVelocityInWorld(plant_context, body).rotational()
+            acceleration = plant.EvalBodySpatialAccelerationInWorld(plant_context, body)
+            kinematics[j, k, 1], kinematics[j, k, 2] = acceleration.rotational(), acceleration.translational()
+    out = {}
+    for c in channels:
+        k = index[c.at.body]
+        r = rotation[:, k] @ (np.asarray(c.at.point) - model.origin(c.at.body))  # p_BoP in world, samples × 3
+        omega, alpha, origin = kinematics[:, k, 0], kinematics[:, k, 1], kinematics[:, k, 2]
+        a = origin + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+        direction = rotation[:, k] @ np.asarray(c.direction) if c.axes == "body" else np.asarray(c.direction)
+        out[c.name] = np.einsum("ij,ij->i", np.broadcast_to(direction, a.shape), a)
     return out

@@ -39,12 +39,16 @@ class VehicleSystem:
         """Full continuous state [q; v = 0; z] with every damper-in-series internal state force-free."""
         return np.concatenate([q, np.zeros(self.plant.num_velocities()), self.forces.internal_at_rest(q)])
 
-    def state_derivatives(self, context, x: np.ndarray, t: float = 0.0) -> np.ndarray:
-        """Time derivative of the continuous state [q; v; z] at time t [s] and the load factor forces.load_factor
-        (uses and modifies `context`)."""
+    def set_state(self, context, x: np.ndarray, t: float = 0.0) -> None:
+        """Put the continuous state [q; v; z], time t [s] and the load factor forces.load_factor in `context`."""
         set_load_factor(self.load_source, context, self.forces.load_factor)
         context.SetTime(t)
         context.SetContinuousState(x)
+
+    def state_derivatives(self, context, x: np.ndarray, t: float = 0.0) -> np.ndarray:
+        """Time derivative of the continuous state [q; v; z] at time t [s] and the load factor forces.load_factor
+        (uses and modifies `context`)."""
+        self.set_state(context, x, t)
         return self.diagram.EvalTimeDerivatives(context).CopyToVector()
 
 

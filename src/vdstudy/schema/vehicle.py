@@ -103,6 +103,7 @@ class AccelerationChannel(Strict):
     axes: Literal["world", "body"] = "world"
     unit: str
     label: str | None = None
+    source: str | None = Field(default=None, description="where the point's position comes from")
 
 
 Channel = Annotated[

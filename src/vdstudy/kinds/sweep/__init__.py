@@ -1,4 +1,5 @@
-"""Kind `sweep`: a full-factorial grid over the speed and damping rates, one case per grid point.
+"""Kind `sweep`: a full-factorial grid over the speed, damping rates and the vehicle's variants, one case per
+grid point.
 
 Cases: named from the axis labels and values ('beta17.5-speed40'), the accuracy checks at the grid's corners;
 analysis: sweep.csv, the study's metrics per grid point, with the rational range of the first axis
@@ -15,29 +16,40 @@ from vdstudy.cases import Case
 from vdstudy.kinds.sweep.settings import Sweep
 from vdstudy.registry import StudyKind
 from vdstudy.scaling import group_rate
-from vdstudy.schema.checks import table_rows
+from vdstudy.schema.checks import table_rows, with_variants
 from vdstudy.schema.errors import InputError
 from vdstudy.units import UnitError, to_si, unit_scale
 
 
-def axis_values(axis, loaded) -> list[tuple[float, float, float]]:
-    """(SI value, value in the axis unit, scale factor on the group) for every value of a sweep axis."""
+def axis_values(axis, loaded) -> list[tuple]:
+    """(SI value, value in the axis unit, scale factor on the group) for every value of a sweep axis; a variant
+    axis: (name, name, None)."""
+    if axis.kind == "variant":
+        return [(name, name, None) for name in axis.values]
     dimension = "speed" if axis.kind == "speed" else "damping"
     unit = unit_scale(axis.unit, dimension)
     rate = group_rate(loaded.vehicle, axis.group) if axis.kind == "damping_rate" else 1.0
     return [(to_si(v, dimension), to_si(v, dimension) / unit, to_si(v, dimension) / rate) for v in axis.values]
 
 
-def case_axis_value(case: Case, axis, loaded) -> float:
+def case_axis_value(case: Case, axis, loaded) -> float | str:
     """The value of `axis` at `case`, in the axis unit, from the case's speed or group scale factor (rounded to 12
-    significant digits, which the scale factor's round trip through the group's rate does not reach)."""
+    significant digits, which the scale factor's round trip through the group's rate does not reach); a variant
+    axis: the case's variant."""
+    if axis.kind == "variant":
+        return case.variant
     dimension = "speed" if axis.kind == "speed" else "damping"
     value = case.speed if axis.kind == "speed" else case.scales[axis.group] * group_rate(loaded.vehicle, axis.group)
     return _rounded(value / unit_scale(axis.unit, dimension))
 
 
-def _rounded(value: float) -> float:
-    return float(f"{value:.12g}")
+def _rounded(value: float | str) -> float | str:
+    return value if isinstance(value, str) else float(f"{value:.12g}")
+
+
+def shown(value: float | str) -> str:
+    """An axis value as case names and reports show it."""
+    return value if isinstance(value, str) else f"{value:g}"
 
 
 def cases(baseline: Case, loaded) -> list[Case]:
@@ -46,24 +58,26 @@ def cases(baseline: Case, loaded) -> list[Case]:
     grid = []
     for point in itertools.product(*(axis_values(axis, loaded) for axis in axes)):
         case = replace(
-            baseline, name="-".join(f"{a.label}{shown:g}" for a, (_, shown, _) in zip(axes, point, strict=True))
+            baseline, name="-".join(f"{a.label}{shown(v)}" for a, (_, v, _) in zip(axes, point, strict=True))
         )
         for axis, (value, _, scale) in zip(axes, point, strict=True):
-            case = (
-                replace(case, speed=value)
-                if axis.kind == "speed"
-                else replace(case, scales={**case.scales, axis.group: scale})
-            )
+            if axis.kind == "speed":
+                case = replace(case, speed=value)
+            elif axis.kind == "variant":
+                case = replace(case, variant=value)
+            else:
+                case = replace(case, scales={**case.scales, axis.group: scale})
         grid.append(case)
     return grid
 
 
 def grid_corners(main: list[Case], loaded) -> list[Case]:
-    """The cases at the corners of the grid (every axis at its smallest or largest value), in plan order: the
-    accuracy checks then span the grid's speeds and rates, not only its first point."""
+    """The cases at the corners of the grid (every axis at its smallest or largest value; a variant axis at its
+    first and last variant), in plan order: the accuracy checks then span the grid's speeds and rates, not only
+    its first point."""
     axes = loaded.study.sweep.axes
-    shown = [[_rounded(v) for _, v, _ in axis_values(axis, loaded)] for axis in axes]
-    ends = [{min(values), max(values)} for values in shown]
+    values = [[_rounded(v) for _, v, _ in axis_values(axis, loaded)] for axis in axes]
+    ends = [{v[0], v[-1]} if axis.kind == "variant" else {min(v), max(v)} for axis, v in zip(axes, values, strict=True)]
     return [
         case
         for case in main
@@ -77,6 +91,9 @@ def check(path: Path, loaded):
     groups = {g.name: g for g in vehicle.parameter_groups}
     for k, axis in enumerate(settings.axes):
         key = f"sweep.axes[{k}]"
+        if axis.kind == "variant":
+            loaded = _with_variant_axis(path, loaded, axis, key)
+            continue
         dimension = "speed" if axis.kind == "speed" else "damping"
         if axis.kind == "damping_rate":
             if axis.group not in groups:
@@ -92,10 +109,28 @@ def check(path: Path, loaded):
                 to_si(value, dimension)
         except UnitError as exc:
             raise InputError(f"{path}: {key}: {exc}") from None
-    if settings.rational is not None and settings.rational not in {m.name for m in loaded.study.metrics}:
+    metrics = {m.name for m in loaded.study.metrics}
+    if settings.rational is not None and settings.rational not in metrics:
         raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the study's metrics")
+    if settings.rational is not None and settings.axes[0].kind == "variant":
+        raise InputError(f"{path}: sweep.rational: a rational range needs a numeric first axis, not variants")
+    for side in ("x", "y"):
+        name = getattr(settings.trade_off, side, None)
+        if name is not None and name not in metrics:
+            raise InputError(f"{path}: sweep.trade_off.{side}: {name!r} is not one of the study's metrics")
     check_reference_grid(path, loaded)
     return loaded
+
+
+def _with_variant_axis(path: Path, loaded, axis, key: str):
+    """The study with the variants of a variant axis loaded: variants of the vehicle file, each once, keeping the
+    monitored channels and the swept groups; the study names no variant itself."""
+    if loaded.study.variant is not None:
+        raise InputError(f"{path}: variant: a study with a variant axis ({key}) runs the axis' variants, not one")
+    if len(set(axis.values)) != len(axis.values):
+        raise InputError(f"{path}: {key}.values: each variant once, got {list(axis.values)}")
+    groups = [a.group for a in loaded.study.sweep.axes if a.group is not None]
+    return with_variants(path, loaded, axis.values, f"{key}.values", groups)
 
 
 def check_reference_grid(path: Path, loaded) -> None:
@@ -105,6 +140,8 @@ def check_reference_grid(path: Path, loaded) -> None:
         return
     rows = table_rows(loaded.reference_path)
     axes = loaded.study.sweep.axes
+    if any(axis.kind == "variant" for axis in axes):
+        raise InputError(f"{path}: reference: a reference grid needs numeric axes, not variants")
     where = f"{path}: reference.file: {loaded.reference_path},"
     labels = [("row", [row[0] for row in rows[1:]])] + (
         [("column", rows[0][1:] if rows else [])] if len(axes) > 1 else []
@@ -125,7 +162,7 @@ def check_reference_grid(path: Path, loaded) -> None:
 
 KIND = StudyKind(
     name="sweep",
-    description="a full-factorial grid over speed and damping rates, with metrics per grid point",
+    description="a full-factorial grid over speed, damping rates and variants, with metrics per grid point",
     settings=Sweep,
     check=check,
     cases=cases,

@@ -9,7 +9,9 @@ from markupsafe import Markup
 from matplotlib.figure import Figure
 
 from vdstudy.kinds.sweep.analysis import rational_range
+from vdstudy.metrics import description, value_words
 from vdstudy.plan import StudyPlan
+from vdstudy.report.comfort import comfort_sections
 from vdstudy.report.sections import Results, common_sections, inline_svg
 from vdstudy.report.templates import significant
 
@@ -26,14 +28,16 @@ def _axis_value(value) -> str:
     return f"{value:g}" if isinstance(value, float | int) else str(value)
 
 
-def grid_html(frame: pd.DataFrame, caption: str, extremes: bool = True, digits: int = 3) -> Markup:
+def grid_html(frame: pd.DataFrame, caption: str, extremes: bool = True, digits: int = 3, words=None) -> Markup:
     """A journal-style table of `digits` significant digits, axis values as given; with `extremes`, per column
-    the minimum bold and the maximum underlined (as the paper)."""
-    style = (
-        frame.style.format(lambda v: significant(v, digits))
-        .format_index(_axis_value, axis=0)
-        .format_index(_axis_value, axis=1)
-    )
+    the minimum bold and the maximum underlined (as the paper); `words(value)`: a standard's words for a value,
+    shown under it."""
+
+    def cell(value) -> str:
+        said = words(value) if words is not None else None
+        return significant(value, digits) + (f'<br><span class="words">{said}</span>' if said else "")
+
+    style = frame.style.format(cell).format_index(_axis_value, axis=0).format_index(_axis_value, axis=1)
     if extremes:
         style = style.highlight_min(axis=0, props="font-weight: bold").highlight_max(
             axis=0, props="text-decoration: underline"
@@ -56,11 +60,37 @@ def heat_map(frame: pd.DataFrame, title: str, row_label: str, column_label: str)
     figure = Figure(figsize=(6.5, 4.2), layout="constrained")
     ax = figure.subplots()
     image = ax.imshow(frame.to_numpy(dtype=float), aspect="auto", origin="lower", cmap="viridis")
-    ax.set_xticks(np.arange(frame.shape[1]), [f"{c:g}" if isinstance(c, float) else str(c) for c in frame.columns])
-    ax.set_yticks(np.arange(frame.shape[0]), [f"{r:g}" for r in frame.index])
+    ax.set_xticks(np.arange(frame.shape[1]), [_axis_value(c) for c in frame.columns])
+    ax.set_yticks(np.arange(frame.shape[0]), [_axis_value(r) for r in frame.index])
     ax.set_xlabel(column_label)
     ax.set_ylabel(row_label)
     figure.colorbar(image, ax=ax, label=title)
+    return figure
+
+
+def trade_off_figure(table: pd.DataFrame, plan: StudyPlan) -> Figure:
+    """Metric y against metric x (the sweep's trade_off), a panel per value of the second axis, a point per value
+    of the first, labelled."""
+    settings = plan.loaded.study.sweep
+    first, second = settings.axes[0], settings.axes[1] if len(settings.axes) > 1 else None
+    panels = list(dict.fromkeys(table[second.label])) if second is not None else [None]
+    figure = Figure(figsize=(3.0 * len(panels) + 0.5, 3.2), layout="constrained")
+    axes = figure.subplots(1, len(panels), sharey=True, squeeze=False)[0]
+    for ax, panel in zip(axes, panels, strict=True):
+        rows = table if panel is None else table[table[second.label] == panel]
+        ax.plot(rows[settings.trade_off.x], rows[settings.trade_off.y], "o")
+        for _, row in rows.iterrows():
+            ax.annotate(
+                _axis_value(row[first.label]),
+                (row[settings.trade_off.x], row[settings.trade_off.y]),
+                fontsize=7,
+                xytext=(3, 3),
+                textcoords="offset points",
+            )
+        ax.set_title(f"{second.label} = {_axis_value(panel)} {second.unit or ''}".strip() if second else "", fontsize=9)
+        ax.set_xlabel(settings.trade_off.x)
+        ax.grid(True, lw=0.3)
+    axes[0].set_ylabel(settings.trade_off.y)
     return figure
 
 
@@ -68,8 +98,8 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
     """Per metric of the study its grid table and heat map; the reference grid and its rational range."""
     settings, study_metrics = plan.loaded.study.sweep, plan.loaded.study.metrics
     axes = settings.axes
-    row_label = f"{axes[0].label} [{axes[0].unit}]"
-    column_label = f"{axes[1].label} [{axes[1].unit}]" if len(axes) > 1 else ""
+    row_label = axes[0].title
+    column_label = axes[1].title if len(axes) > 1 else ""
     metrics = []
     for k, metric in enumerate(study_metrics):
         frame = grid(table, plan, metric.name)
@@ -79,7 +109,8 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
         metrics.append(
             {
                 "name": metric.name,
-                "table": grid_html(frame, caption),
+                "description": description(metric),
+                "table": grid_html(frame, caption, words=lambda v, spec=metric: value_words(spec, v)),
                 "figure": (
                     svg(heat_map(frame, metric.name, row_label, column_label or metric.name))
                     if frame.notna().to_numpy().any()
@@ -109,8 +140,14 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
                 "high": float(chosen.index.max()),
             },
         }
+    trade_off = settings.trade_off
     return {
         "metrics": metrics,
+        "trade_off": (
+            {"figure": svg(trade_off_figure(table, plan)), "x": trade_off.x, "y": trade_off.y}
+            if trade_off and table[trade_off.x].notna().any()
+            else None
+        ),
         "rational": rational_range(table, plan),
         "failed": failed,
         "axes": axes,
@@ -121,4 +158,8 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
 def report_sections(plan: StudyPlan, results: Results) -> dict:
     """A sweep: its grid tables and heat maps (results/<study>/sweep.csv), the rational range, checks."""
     table = pd.read_csv(results.directory / "sweep.csv")
-    return {**common_sections(plan, results), "sweep": sweep_sections(plan, table, inline_svg)}
+    return {
+        **common_sections(plan, results),
+        "sweep": sweep_sections(plan, table, inline_svg),
+        "comfort": comfort_sections(plan, results, inline_svg),
+    }
