@@ -94,8 +94,9 @@ def trade_off_figure(table: pd.DataFrame, plan: StudyPlan) -> Figure:
     return figure
 
 
-def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
-    """Per metric of the study its grid table and heat map; the reference grid and its rational range."""
+def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None = None) -> dict:
+    """Per metric of the study its grid table and heat map; the reference grid and its rational range. `units`:
+    each metric's unit (metrics.csv), shown in the captions."""
     settings, study_metrics = plan.loaded.study.sweep, plan.loaded.study.metrics
     axes = settings.axes
     row_label = axes[0].title
@@ -103,7 +104,8 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg) -> dict:
     metrics = []
     for k, metric in enumerate(study_metrics):
         frame = grid(table, plan, metric.name)
-        caption = f"Table {k + 1}. {metric.name} over {row_label}" + (
+        unit = (units or {}).get(metric.name, "-")
+        caption = f"Table {k + 1}. {metric.name}{'' if unit == '-' else f' [{unit}]'} over {row_label}" + (
             f" (rows) and {column_label} (columns)" if column_label else ""
         )
         metrics.append(
@@ -160,6 +162,6 @@ def report_sections(plan: StudyPlan, results: Results) -> dict:
     table = pd.read_csv(results.directory / "sweep.csv")
     return {
         **common_sections(plan, results),
-        "sweep": sweep_sections(plan, table, inline_svg),
+        "sweep": sweep_sections(plan, table, inline_svg, results.metrics.groupby("metric")["unit"].first().to_dict()),
         "comfort": comfort_sections(plan, results, inline_svg),
     }
