@@ -136,3 +136,17 @@ def test_the_comfort_sweep_reports_both_methods_with_the_standards_words(write_y
     assert len(rows) == 4  # two cases in each of the two comparisons
     for _, difference, scatter in rows:
         assert abs(float(difference)) < 3 * float(scatter)
+
+
+def test_a_spectral_metric_reruns_the_cases_and_a_time_domain_metric_does_not(write_yaml):
+    """The simulate job evaluates spectral metrics, the extremes job the others: only the former are in the case's
+    fingerprint."""
+    before = make_plan(comfort_sweep(write_yaml))
+    study = yaml.safe_load(before.loaded.path.read_text())
+    study["metrics"][0]["weighting"] = "Wd"  # a_w, time domain
+    after_time = make_plan(write_yaml("comfort.yaml", study))
+    study["metrics"][1]["weighting"] = "Wd"  # a_w_spectral
+    after_spectral = make_plan(write_yaml("comfort.yaml", study))
+    case = before.cases[0]
+    assert after_time.fingerprint(case) == before.fingerprint(case)
+    assert after_spectral.fingerprint(case) != before.fingerprint(case)

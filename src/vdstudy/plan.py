@@ -58,10 +58,14 @@ class StudyPlan:
         """Everything of the study file that determines `case`'s result, as JSON (the simulate rule's params).
 
         The vehicle file and its tables are the rule's input files; the rest of the study file (title, reference,
-        the sensitivity block beyond the case's scales, ...) does not rerun the case.
+        the sensitivity block beyond the case's scales, the metrics other than spectral ones, ...) does not rerun
+        the case.
         """
         simulated = self.loaded.study.model_dump(mode="json", include={"speed", "excitation", "solver"})
-        return json.dumps({"case": asdict(case), "channels": self.loaded.channels, **simulated}, sort_keys=True)
+        # the simulate job evaluates the spectral metrics (vdstudy.metrics.spectral), so they rerun the case
+        spectral = [m.model_dump(mode="json") for m in self.loaded.study.metrics if m.kind == "spectral"]
+        payload = {"case": asdict(case), "channels": self.loaded.channels, **simulated}
+        return json.dumps(payload | ({"spectral": spectral} if spectral else {}), sort_keys=True)
 
     def case_input_files(self) -> list[Path]:
         """The files every case's result depends on besides its fingerprint: the vehicle file and its tables."""
