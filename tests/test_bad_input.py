@@ -809,6 +809,15 @@ def test_a_spectral_rms_of_two_channels(tmp_path):
     _study_error(tmp_path, _study(metrics=[metric], excitation=road), "metrics[0]: rms is of one channel")
 
 
+def test_sperling_of_two_channels(tmp_path):
+    metric = {"name": "wz", "kind": "sperling", "channels": ["seat", "seat"]}
+    vehicle = _vehicle()
+    vehicle["channels"].append(SEAT)
+    _study_error(
+        tmp_path, _study(metrics=[metric]), "metrics[0].channels: Wz is of one channel, got 2", vehicle=vehicle
+    )
+
+
 def test_road_holding_on_channels_of_the_wrong_kind(tmp_path):
     metric = {"name": "load", "kind": "road_holding", "channels": ["suspension_deflection"], "quantity": "load_ratio"}
     message = "metrics[0].channels[0]: load_ratio needs the force of a tire_contact element; 'suspension_deflection'"

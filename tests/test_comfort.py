@@ -328,3 +328,41 @@ def test_axes_combine_with_their_factors():
 )
 def test_comfort_reactions_of_annex_c(a_v, words):
     assert iso2631.comfort_reaction(a_v) == words
+
+
+@pytest.mark.parametrize("frequency", [1.0, 2.0, 4.0])
+def test_sperlings_index_of_a_harmonic(frequency):
+    """b = 50 cm/s² at f: Wz = (b B(f))^0.3 exactly (the r.m.s. form 4.417 a_B^0.3 is the same), and within 2 % of
+    Sperling's original 0.896 (b³ F(f) / f)^0.1 with F = 0.325 f² (vertical, 0.5-5.9 Hz); lateral 1.25^0.3 times
+    the vertical."""
+    from vdstudy.comfort.sperling import ride_index, weighting
+
+    step = 1e-3
+    time = np.arange(0.0, 20.0, step)  # whole periods
+    a = 0.5 * np.sin(2 * np.pi * frequency * time)  # 50 cm/s²
+    b = 50.0
+    assert ride_index(a, step) == pytest.approx((b * weighting(frequency)) ** 0.3, rel=1e-9)
+    assert ride_index(a, step) == pytest.approx(0.896 * (b**3 * 0.325 * frequency**2 / frequency) ** 0.1, rel=0.02)
+    assert ride_index(a, step, lateral=True) == pytest.approx(1.25**0.3 * ride_index(a, step), rel=1e-12)
+
+
+def test_sperlings_index_of_two_harmonics_is_that_of_their_weighted_rms():
+    """Two harmonics: a_B² = Σ (A_i B_i)² / 2, Wz = 4.417 a_B^0.3 (not Sperling's tenth-power sum of the two, which
+    differs: that rule depends on how a random signal is cut into harmonics)."""
+    from vdstudy.comfort.sperling import SCALE, ride_index, ride_quality, weighting
+
+    step = 1e-3
+    time = np.arange(0.0, 20.0, step)
+    first, second = 0.4 * np.sin(2 * np.pi * 1.5 * time), 0.3 * np.sin(2 * np.pi * 6.0 * time)
+    a_b = np.sqrt(((0.4 * weighting(1.5)) ** 2 + (0.3 * weighting(6.0)) ** 2) / 2)
+    assert ride_index(first + second, step) == pytest.approx(SCALE * a_b**0.3, rel=1e-9)
+    tenth_power = (ride_index(first, step) ** 10 + ride_index(second, step) ** 10) ** 0.1
+    assert abs(ride_index(first + second, step) / tenth_power - 1) > 0.01
+    assert [ride_quality(w) for w in (0.5, 1.5, 2.5, 3.5, 4.2, 5.0)] == [
+        "very good",
+        "good",
+        "satisfactory",
+        "acceptable for running",
+        "not acceptable for running",
+        "dangerous",
+    ]

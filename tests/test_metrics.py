@@ -169,3 +169,19 @@ def test_en12299_mean_comfort_of_blocks_by_hand():
         "uncomfortable",
         "very uncomfortable",
     ]
+
+
+def test_sperling_metric_of_a_lateral_sine_by_hand():
+    """A lateral floor acceleration of 0.3 m/s² amplitude at 1 Hz: Wz = (30 cm/s² · 1.25 B(1 Hz))^0.3."""
+    from vdstudy.comfort.sperling import weighting
+
+    time = np.arange(0.0, 20.0, 1e-3)
+    histories = pd.DataFrame({"time_s": time, "floor_y": 0.3 * np.sin(2 * np.pi * time)})
+    record = {
+        "case": {"name": "sway"},
+        "windows": [{"name": "run", "start": 0.0, "end": 20.0}],
+        "channels": {"floor_y": {"unit": "m/s^2", "direction": [0, 1, 0]}},
+    }
+    spec = MetricSpec(name="wz", kind="sperling", channels=("floor_y",))
+    metrics = case_metrics(histories, record, [spec], case_extremes(histories, record)).set_index("metric")
+    assert metrics.loc["wz", "value"] == pytest.approx((30.0 * 1.25 * weighting(1.0)) ** 0.3, rel=1e-6)

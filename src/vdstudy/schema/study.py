@@ -168,14 +168,15 @@ class MetricSpec(Strict):
     """A per-case metric the study asks for (vdstudy.metrics): `dynamic_coefficient` = the coefficient of
     vertical dynamics K_dv of force channels per window, max over the channels of |F − F_static| / F_static;
     `iso2631` = a comfort quantity of frequency-weighted accelerations (ISO 2631-1); `en12299` = the mean comfort
-    N_MV of rail vehicles; `road_holding` = the dynamic wheel-load ratio, time off the road or suspension travel;
+    N_MV of rail vehicles; `sperling` = Sperling's ride index Wz; `road_holding` = the dynamic wheel-load ratio,
+    time off the road or suspension travel;
     `spectral` = the frequency-domain value of a r.m.s., a_w or load ratio on a random road. The options after
     `channels` belong to the kinds that name them (each kind's OPTIONS)."""
 
     name: str = Field(description="its name in metrics.csv and the reports, e.g. 'kdv'")
     kind: str = Field(
-        description="the metric kind (vdstudy.metrics.METRICS): dynamic_coefficient, iso2631, en12299, road_holding, "
-        "spectral"
+        description="the metric kind (vdstudy.metrics.METRICS): dynamic_coefficient, iso2631, en12299, sperling, "
+        "road_holding, spectral"
     )
     channels: tuple[str, ...] = Field(min_length=1)
     quantity: str | None = Field(
