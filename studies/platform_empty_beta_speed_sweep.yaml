@@ -12,7 +12,7 @@ vehicle: ../vehicles/container_platform_18-9945.yaml
 variant: empty
 excitation: {kind: random_track, psd: fra, profile_class: 6, seed: 2017, length: 200 m, fade_in: 30 m}
 channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_force_2_right,
-           wheel_force_3_left, wheel_force_3_right, wheel_force_4_left, wheel_force_4_right]
+           wheel_force_3_left, wheel_force_3_right, wheel_force_4_left, wheel_force_4_right, deck_over_front_bogie]
 solver: {integrator: runge_kutta3, accuracy: 1.0e-3, max_step: 5 ms, output_step: 2 ms}
 verify_kinematics: false
 reference: {file: reference/railcar_platform_empty_kdv.csv, label: Igembayev et al. 2017 (Table 4; curve R = 650 m)}
@@ -21,6 +21,9 @@ metrics:
     kind: dynamic_coefficient
     channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_force_2_right,
                wheel_force_3_left, wheel_force_3_right, wheel_force_4_left, wheel_force_4_right]
+  # beyond the paper: ride quality of the deck over the front bogie (Sperling; ISO 2631-4's Wb for rail)
+  - {name: wz, kind: sperling, channels: [deck_over_front_bogie]}
+  - {name: aw, kind: iso2631, quantity: a_w, weighting: Wb, channels: [deck_over_front_bogie]}
 sweep:
   axes:
     - kind: damping_rate
@@ -33,5 +36,5 @@ sweep:
       label: speed
       unit: km/h
       values: [40 km/h, 50 km/h, 60 km/h, 70 km/h, 80 km/h, 90 km/h, 100 km/h, 110 km/h, 120 km/h]
-  rational: kdv
+  rational: [kdv, wz]
   rational_tolerance: 0.05

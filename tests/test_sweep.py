@@ -12,7 +12,7 @@ import yaml
 from tests.conftest import ROOT
 from vdstudy.excitations import road_of
 from vdstudy.excitations.irregularities import FadedProfile
-from vdstudy.kinds.sweep.analysis import rational_range, sweep_table
+from vdstudy.kinds.sweep.analysis import rational_ranges, sweep_table
 from vdstudy.metrics.table import study_tables
 from vdstudy.plan import make_plan
 from vdstudy.simulate import run_case, write_case
@@ -88,7 +88,7 @@ def test_a_sweep_runs_the_full_grid_and_tabulates_the_dynamic_coefficient(write_
     assert force[0] == pytest.approx((250 + 35) * 9.81 / 1e3, rel=1e-6)  # starts from the static wheel load [kN]
     for c in (0.6, 1.2, 2.4):  # a rougher ride at twice the speed
         assert table.loc[f"c{c:g}-speed72", "kdv"] > table.loc[f"c{c:g}-speed36", "kdv"]
-    rational = rational_range(table.reset_index(), plan)
+    (rational,) = rational_ranges(table.reset_index(), plan)
     assert rational["axis"] == "c" and rational["low"] <= rational["best"] <= rational["high"]
 
 

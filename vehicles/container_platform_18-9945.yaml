@@ -224,6 +224,18 @@ channels:
     b: {body: car_body, point: [-10.425 m, 1.018 m, 0.65 m]}
     unit: mm
     label: body left side, mid-car (bounce and roll)
+  # Vertical accelerations of the deck for ride quality (Sperling's Wz, ISO 2631): over the front centre plate,
+  # where bounce and pitch add, and at mid-car.
+  - name: deck_over_front_bogie
+    kind: acceleration
+    at: {body: car_body, point: [-0.925 m, 0 m, 1.2 m]}
+    unit: m/s^2
+    label: deck over the front bogie
+  - name: deck_mid_car
+    kind: acceleration
+    at: {body: car_body, point: [-10.425 m, 0 m, 1.2 m]}
+    unit: m/s^2
+    label: deck at mid-car
   - {name: spring_set_front_left, kind: element_deflection, element: spring_set_front_left, unit: mm, label: spring set front left}
   - {name: spring_set_front_right, kind: element_deflection, element: spring_set_front_right, unit: mm, label: spring set front right}
   - {name: spring_set_rear_left, kind: element_deflection, element: spring_set_rear_left, unit: mm, label: spring set rear left}

@@ -110,9 +110,10 @@ def check(path: Path, loaded):
         except UnitError as exc:
             raise InputError(f"{path}: {key}: {exc}") from None
     metrics = {m.name for m in loaded.study.metrics}
-    if settings.rational is not None and settings.rational not in metrics:
-        raise InputError(f"{path}: sweep.rational: {settings.rational!r} is not one of the study's metrics")
-    if settings.rational is not None and settings.axes[0].kind == "variant":
+    for name in settings.rational_metrics:
+        if name not in metrics:
+            raise InputError(f"{path}: sweep.rational: {name!r} is not one of the study's metrics")
+    if settings.rational_metrics and settings.axes[0].kind == "variant":
         raise InputError(f"{path}: sweep.rational: a rational range needs a numeric first axis, not variants")
     for side in ("x", "y"):
         name = getattr(settings.trade_off, side, None)

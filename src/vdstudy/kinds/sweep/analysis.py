@@ -35,21 +35,27 @@ def sweep_table(plan: StudyPlan, results: Path) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["case", *(a.label for a in settings.axes), "status", *names])
 
 
-def rational_range(table: pd.DataFrame, plan: StudyPlan) -> dict | None:
-    """The first axis' values whose metric, averaged over the other axis, is within the tolerance of the best;
-    None without a rule or without a complete case."""
+def rational_ranges(table: pd.DataFrame, plan: StudyPlan) -> list[dict]:
+    """The rational range of the first axis by each metric of the sweep's `rational` (in its order), leaving out
+    a metric without a complete case."""
     settings = plan.loaded.study.sweep
-    if settings.rational is None:
-        return None
+    ranges = [rational_range(table, plan, metric) for metric in settings.rational_metrics]
+    return [r for r in ranges if r is not None]
+
+
+def rational_range(table: pd.DataFrame, plan: StudyPlan, metric: str) -> dict | None:
+    """The first axis' values whose `metric`, averaged over the other axis, is within the tolerance of the best;
+    None without a complete case."""
+    settings = plan.loaded.study.sweep
     axis = settings.axes[0].label
-    means = table.groupby(axis, sort=False)[settings.rational].mean().dropna()
+    means = table.groupby(axis, sort=False)[metric].mean().dropna()
     if means.empty:
         return None
     best = means.min()
     chosen = means[means <= best * (1 + settings.rational_tolerance)]
     return {
         "axis": axis,
-        "metric": settings.rational,
+        "metric": metric,
         "best": float(means.idxmin()),
         "low": float(chosen.index.min()),
         "high": float(chosen.index.max()),

@@ -8,7 +8,7 @@ import pandas as pd
 from markupsafe import Markup
 from matplotlib.figure import Figure
 
-from vdstudy.kinds.sweep.analysis import rational_range
+from vdstudy.kinds.sweep.analysis import rational_ranges
 from vdstudy.metrics import description, value_words
 from vdstudy.plan import StudyPlan
 from vdstudy.report.comfort import comfort_sections
@@ -150,7 +150,7 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None
             if trade_off and table[trade_off.x].notna().any()
             else None
         ),
-        "rational": rational_range(table, plan),
+        "rational": rational_ranges(table, plan),
         "failed": failed,
         "axes": axes,
         "reference": reference,

@@ -50,6 +50,13 @@ class Sweep(Strict):
     """A full-factorial grid over the axes; one case per grid point; the study's `metrics:` per case."""
 
     axes: tuple[SweepAxis, ...] = Field(min_length=1, max_length=2)
-    rational: str | None = Field(default=None, description="metric whose best rows give the rational range")
+    rational: str | tuple[str, ...] | None = Field(
+        default=None, description="metric (or metrics) whose best rows give the rational range, each its own"
+    )
     rational_tolerance: float = Field(default=0.05, gt=0, description="within this fraction of the best mean")
     trade_off: TradeOff | None = None
+
+    @property
+    def rational_metrics(self) -> tuple[str, ...]:
+        """The metrics of the rational ranges, in order (none without `rational`)."""
+        return (self.rational,) if isinstance(self.rational, str) else tuple(self.rational or ())
