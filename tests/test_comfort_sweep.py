@@ -128,6 +128,7 @@ def test_the_comfort_sweep_reports_both_methods_with_the_standards_words(write_y
     assert "a_w (time domain) beside a_w_spectral (frequency domain, the same quantity)" in text
     assert "a_w against load, a point per case" in text
     assert "Wk: vertical, seated, standing and recumbent (ISO 2631-1)" in text
+    assert "Power spectral density of the same channels" in text and text.count("<svg") >= 6
     rows = re.findall(
         r"<code>damper(soft|firm)-speed54</code></td><td>[^<]+</td> <td>[^<]+</td><td>([-+0-9.]+)</td> "
         r"<td>([0-9.]+)</td>",

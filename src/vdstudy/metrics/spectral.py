@@ -65,9 +65,9 @@ RESPONSE_POINTS = 200  # frequencies of the responses kept in the record for the
 
 def evaluate(system, q_static, specs, track, speed: float, windows, lifted_off: dict) -> dict:
     """{"metrics": {spec name: {channel, value, unit, scatter: {window: relative scatter}, and `invalid` (why) if a
-    tire lifted off}}, "response": {frequency_hz, unit per channel, and per channel the magnitude of its response
-    to the road, √(S_y / S_r) in channel unit per metre}} of the case; `track` the study's RandomTrack, `windows`
-    the case's, `lifted_off` {tire: lift-offs}."""
+    tire lifted off}}, "response": {frequency_hz, unit per channel, per channel the magnitude of its response to
+    the road, √(S_y / S_r) in channel unit per metre, and the road's PSD S_r [m²/Hz]}} of the case; `track` the
+    study's RandomTrack, `windows` the case's, `lifted_off` {tire: lift-offs}."""
     import numpy as np
 
     from vdstudy.analysis import spectral
@@ -122,6 +122,7 @@ def evaluate(system, q_static, specs, track, speed: float, windows, lifted_off: 
         "frequency_hz": frequency[kept].tolist(),
         "units": {c: system.vehicle.channel(c).unit for c in channels},
         "channels": {c: np.sqrt(output[c][kept] / road[kept]).tolist() for c in channels},
+        "road_psd": road[kept].tolist(),
     }
     return {"metrics": result, "response": response}
 

@@ -66,23 +66,26 @@ def spectral_comparison(plan, results) -> list[dict]:
     return tables
 
 
-def response_figure(plan, results) -> Figure | None:
-    """The magnitude of each spectral channel's response to the road (channel unit per metre of profile) over
-    frequency, one line per main case; None without spectral metrics."""
+def spectral_figure(plan, results, psd: bool) -> Figure | None:
+    """Per spectral channel over frequency, one line per main case: the magnitude of its response to the road
+    (channel unit per metre of profile), or with `psd` its PSD |H|² S_r (unit²/Hz); None without spectral
+    metrics."""
     cases = [c.name for c in plan.cases if c.check is None and results.completed(c.name)]
-    records = [results.records[c] for c in cases if "spectral" in results.records[c]]
-    if not records:
-        return None
-    channels = list(records[0]["spectral"]["response"]["channels"])
-    figure = Figure(figsize=(7.0, 2.4 * len(channels)), layout="constrained")
-    axes = figure.subplots(len(channels), 1, sharex=True, squeeze=False)[:, 0]
-    for case, record in zip(cases, records, strict=True):
-        response = record["spectral"]["response"]
-        for ax, channel in zip(axes, channels, strict=True):
-            ax.loglog(response["frequency_hz"], response["channels"][channel], lw=0.9, label=case)
-    for ax, channel in zip(axes, channels, strict=True):
+    cases = [c for c in cases if "spectral" in results.records[c]]
+    if not cases or (psd and "road_psd" not in results.records[cases[0]]["spectral"]["response"]):
+        return None  # (records written before the road's PSD was kept have no PSD to plot)
+    units = results.records[cases[0]]["spectral"]["response"]["units"]
+    figure = Figure(figsize=(7.0, 2.4 * len(units)), layout="constrained")
+    axes = figure.subplots(len(units), 1, sharex=True, squeeze=False)[:, 0]
+    for case in cases:
+        response = results.records[case]["spectral"]["response"]
+        for ax, channel in zip(axes, units, strict=True):
+            magnitude = np.asarray(response["channels"][channel])
+            values = magnitude**2 * np.asarray(response["road_psd"]) if psd else magnitude
+            ax.loglog(response["frequency_hz"], values, lw=0.9, label=case)
+    for ax, (channel, unit) in zip(axes, units.items(), strict=True):
         label = plan.loaded.vehicle.channel(channel).label or channel
-        ax.set_ylabel(f"{label}\n[{records[0]['spectral']['response']['units'][channel]}/m]")
+        ax.set_ylabel(f"{label}\n[({unit})²/Hz]" if psd else f"{label}\n[{unit}/m]")
         ax.grid(True, which="both", lw=0.3)
     axes[-1].set_xlabel("frequency [Hz]")
     axes[0].legend(fontsize=6, ncol=3)
@@ -113,10 +116,15 @@ def weighting_figure(plan) -> Figure | None:
 
 def comfort_sections(plan, results, svg) -> dict:
     """The sections above as template data; figures through `svg` (None where there is nothing to show)."""
-    response, weighting = response_figure(plan, results), weighting_figure(plan)
+    response, psd, weighting = (
+        spectral_figure(plan, results, False),
+        spectral_figure(plan, results, True),
+        weighting_figure(plan),
+    )
     return {
         "notes": metric_notes(plan),
         "comparisons": spectral_comparison(plan, results),
         "response": svg(response) if response is not None else None,
+        "psd": svg(psd) if psd is not None else None,
         "weighting": svg(weighting) if weighting is not None else None,
     }
