@@ -27,7 +27,10 @@ localrules:
     index,
 
 
+# The reports are targets themselves, not only the index's inputs: Snakemake does not remake a missing
+# intermediate file below an up-to-date target, so a deleted results/<study>/ would otherwise stay deleted.
 rule all:
     default_target: True
     input:
         "results/index.html",
+        expand("results/{study}/report.{format}", study=PLANS, format=("html", "pdf")),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -84,3 +85,8 @@ def test_a_tiny_study_runs_end_to_end_in_parallel(tmp_path):
     for link in ("quarter_car_two_obstacles/report.html", "quarter_car_two_obstacles/report.pdf"):
         assert f'href="{link}"' in index
     assert (tmp_path / "logs/simulate/quarter_car_two_obstacles/baseline.log").exists()
+    # a deleted study folder is made again although the index is up to date (Snakemake does not remake a missing
+    # intermediate file below an up-to-date target: the reports are targets of their own)
+    shutil.rmtree(out)
+    again = run(["-n", "--cores", "2", "--config", f"studies={TINY}"], tmp_path)
+    assert "results/quarter_car_two_obstacles/report.html" in again.stdout + again.stderr
