@@ -24,7 +24,8 @@ PAPER = pd.read_csv(ROOT / "studies/reference/railcar_platform_empty_kdv.csv", c
 
 
 def _fake_results(tmp_path):
-    """Every case complete with K_dv = the paper's value + 0.01 (+ 0.02 at β 70, 60 km/h)."""
+    """Every case complete with K_dv = the paper's value + 0.01 (+ 0.02 at β 70, 60 km/h), Wz falling with β
+    and a_w rising with the speed."""
     plan = make_plan(STUDY)
     results = tmp_path / "results"
     (results / "cases").mkdir(parents=True)
@@ -41,7 +42,10 @@ def _fake_results(tmp_path):
         }
         (results / "cases" / f"{case.name}.json").write_text(json.dumps(record))
         pd.DataFrame({"time_s": [0.0, 1.0]}).to_parquet(results / "cases" / f"{case.name}.parquet")
-        rows.append((case.name, "kdv", "wheel_force_1_left", case.windows[0].name, value, "-"))
+        window = case.windows[0].name
+        rows.append((case.name, "kdv", "wheel_force_1_left", window, value, "-"))
+        rows.append((case.name, "wz", "deck_over_front_bogie", window, 2.0 + 0.01 * speed - 0.001 * beta, "-"))
+        rows.append((case.name, "aw", "deck_over_front_bogie", window, 0.003 * speed, "m/s^2"))
     pd.DataFrame(rows, columns=["case", "metric", "channel", "window", "value", "unit"]).to_csv(
         results / "metrics.csv", index=False
     )

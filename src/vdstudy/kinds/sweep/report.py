@@ -3,6 +3,8 @@ column bold, maximum underlined), a heat map per metric, and the rational range 
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pandas as pd
 from markupsafe import Markup
@@ -94,6 +96,21 @@ def trade_off_figure(table: pd.DataFrame, plan: StudyPlan) -> Figure:
     return figure
 
 
+WORDS_IN_CELLS = 4  # a wider grid gives a standard's words below the table, not in its cells (they would not fit)
+
+
+def word_ranges(frame: pd.DataFrame, said) -> list[dict]:
+    """The range of the grid's values that each of a standard's words covers, in order of the values; [] for a
+    metric without words."""
+    values = sorted(v for v in frame.to_numpy(dtype=float).ravel() if np.isfinite(v))
+    ranges: dict[str, list[float]] = {}
+    for value in values:
+        words = said(value)
+        if words is not None:
+            ranges.setdefault(words, []).append(value)
+    return [{"words": w, "low": v[0], "high": v[-1]} for w, v in ranges.items()]
+
+
 def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None = None) -> dict:
     """Per metric of the study its grid table and heat map; the reference grid and its rational range. `units`:
     each metric's unit (metrics.csv), shown in the captions."""
@@ -108,11 +125,14 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None
         caption = f"Table {k + 1}. {metric.name}{'' if unit == '-' else f' [{unit}]'} over {row_label}" + (
             f" (rows) and {column_label} (columns)" if column_label else ""
         )
+        said = partial(value_words, metric)  # the standard's words for a value of this metric
+        in_cells = frame.shape[1] <= WORDS_IN_CELLS
         metrics.append(
             {
                 "name": metric.name,
                 "description": description(metric),
-                "table": grid_html(frame, caption, words=lambda v, spec=metric: value_words(spec, v)),
+                "table": grid_html(frame, caption, words=said if in_cells else None),
+                "words": None if in_cells else word_ranges(frame, said),
                 "figure": (
                     svg(heat_map(frame, metric.name, row_label, column_label or metric.name))
                     if frame.notna().to_numpy().any()
