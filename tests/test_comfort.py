@@ -13,38 +13,11 @@ from vdstudy.comfort.weighting import WEIGHTINGS, weigh
 
 # ISO 2631-1:1997 Table 3 (Wk, Wd, Wf) and Table 4 (Wc, We): weighting factors × 1000 at the one-third octave
 # band centres [Hz]. Wd at 10 Hz is 202 (the factor falls by about 0.8 from band to band there: 253, 202, 161).
-BANDS = [
-    0.1,
-    0.125,
-    0.16,
-    0.2,
-    0.25,
-    0.315,
-    0.4,
-    0.5,
-    0.63,
-    0.8,
-    1.0,
-    1.25,
-    1.6,
-    2.0,
-    2.5,
-    3.15,
-    4.0,
-    5.0,
-    6.3,
-    8.0,
-    10.0,
-    12.5,
-    16.0,
-    20.0,
-    25.0,
-    31.5,
-    40.0,
-    50.0,
-    63.0,
-    80.0,
+# the nominal one-third-octave band centres from 0.02 to 80 Hz
+THIRD_OCTAVES = [0.02, 0.025, 0.0315, 0.04, 0.05, 0.063, 0.08] + [
+    round(m * 10.0**e, 4) for e in (-1, 0, 1) for m in (1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0)
 ]
+BANDS = THIRD_OCTAVES[THIRD_OCTAVES.index(0.1) :]  # 0.1 ... 80 Hz
 TABLES = {
     "Wk": [
         31.2,
@@ -175,32 +148,7 @@ TABLES = {
         10.5,
     ],
 }
-WF_BANDS = [
-    0.02,
-    0.025,
-    0.0315,
-    0.04,
-    0.05,
-    0.063,
-    0.08,
-    0.1,
-    0.125,
-    0.16,
-    0.2,
-    0.25,
-    0.315,
-    0.4,
-    0.5,
-    0.63,
-    0.8,
-    1.0,
-    1.25,
-    1.6,
-    2.0,
-    2.5,
-    3.15,
-    4.0,
-]
+WF_BANDS = THIRD_OCTAVES[: THIRD_OCTAVES.index(4.0) + 1]  # 0.02 ... 4 Hz
 WF_TABLE = [
     24.2,
     37.7,
