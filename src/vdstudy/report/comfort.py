@@ -75,8 +75,13 @@ def spectral_figure(plan, results, psd: bool) -> Figure | None:
     if not cases or (psd and "road_psd" not in results.records[cases[0]]["spectral"]["response"]):
         return None  # (records written before the road's PSD was kept have no PSD to plot)
     units = results.records[cases[0]]["spectral"]["response"]["units"]
-    figure = Figure(figsize=(7.0, 2.4 * len(units)), layout="constrained")
-    axes = figure.subplots(len(units), 1, sharex=True, squeeze=False)[:, 0]
+    columns = min(2, len(units))  # two panels a row: five channels still fit one page
+    rows = -(-len(units) // columns)
+    figure = Figure(figsize=(7.0, 0.6 + 2.0 * rows), layout="constrained")
+    grid = figure.subplots(rows, columns, sharex=True, squeeze=False)
+    axes = grid.ravel()[: len(units)]
+    for ax in grid.ravel()[len(units) :]:
+        ax.set_visible(False)
     for case in cases:
         response = results.records[case]["spectral"]["response"]
         for ax, channel in zip(axes, units, strict=True):
@@ -87,8 +92,11 @@ def spectral_figure(plan, results, psd: bool) -> Figure | None:
         label = plan.loaded.vehicle.channel(channel).label or channel
         ax.set_ylabel(f"{label}\n[({unit})²/Hz]" if psd else f"{label}\n[{unit}/m]")
         ax.grid(True, which="both", lw=0.3)
-    axes[-1].set_xlabel("frequency [Hz]")
-    axes[0].legend(fontsize=6, ncol=3)
+    for column in range(columns):  # the lowest panel of each column carries the frequency axis
+        lowest = axes[[k for k in range(len(axes)) if k % columns == column][-1]]
+        lowest.tick_params(labelbottom=True)
+        lowest.set_xlabel("frequency [Hz]")
+    figure.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", fontsize=6, ncol=3)
     return figure
 
 
