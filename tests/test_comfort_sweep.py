@@ -151,3 +151,10 @@ def test_a_spectral_metric_reruns_the_cases_and_a_time_domain_metric_does_not(wr
     case = before.cases[0]
     assert after_time.fingerprint(case) == before.fingerprint(case)
     assert after_spectral.fingerprint(case) != before.fingerprint(case)
+
+
+@pytest.mark.parametrize("study", sorted((ROOT / "studies/extra").glob("*.yaml")), ids=lambda p: p.stem)
+def test_the_opt_in_studies_plan(study):
+    """The opt-in studies of studies/extra/ (README) stay valid though `make run` does not run them."""
+    plan = make_plan(study)
+    assert plan.cases and all(c.check is not None or c.variant for c in plan.cases)
