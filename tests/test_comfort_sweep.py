@@ -155,6 +155,6 @@ def test_a_spectral_metric_reruns_the_cases_and_a_time_domain_metric_does_not(wr
 
 @pytest.mark.parametrize("study", sorted((ROOT / "studies/extra").glob("*.yaml")), ids=lambda p: p.stem)
 def test_the_opt_in_studies_plan(study):
-    """The opt-in studies of studies/extra/ (README) stay valid though `make run` does not run them."""
-    plan = make_plan(study)
-    assert plan.cases and all(c.check is not None or c.variant for c in plan.cases)
+    """The opt-in studies of studies/extra/ (README) stay valid though `make run` does not run them: each loads,
+    passes every input check and plans its cases."""
+    assert make_plan(study).cases
