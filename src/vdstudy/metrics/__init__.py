@@ -20,6 +20,7 @@ vdstudy.metrics.table.
 from __future__ import annotations
 
 import importlib
+import math
 from pathlib import Path
 
 from vdstudy.schema.checks import check_monitored
@@ -34,6 +35,22 @@ def window_masks(time, windows) -> list:
     end of the run)."""
     last = len(windows) - 1
     return [(time >= w["start"]) & ((time < w["end"]) | (k == last)) for k, w in enumerate(windows)]
+
+
+def si_channels(histories, record: dict, channels) -> tuple:
+    """(times [s], sample step [s], each of `channels` in SI units) of one case (its record gives their units)."""
+    import numpy as np
+
+    from vdstudy.units import si_factor
+
+    time = np.asarray(histories["time_s"])
+    values = [np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]) for c in channels]
+    return time, float(time[1] - time[0]), values
+
+
+def is_vertical(direction) -> bool:
+    """Whether a channel's direction is within 45° of the vertical (else it counts as horizontal)."""
+    return abs(direction[2]) > math.sqrt(0.5)
 
 
 def metric_module(kind: str):
@@ -70,4 +87,4 @@ def description(spec) -> str:
 def value_words(spec, value: float) -> str | None:
     """The standard's words for a value of the metric `spec`, None where its kind has none."""
     words = getattr(metric_module(spec.kind), "words", None)
-    return words(spec, value) if words is not None and value == value else None
+    return words(spec, value) if words is not None and math.isfinite(value) else None

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vdstudy.metrics import window_masks
+from vdstudy.metrics import is_vertical, window_masks
 from vdstudy.metrics.iso2631 import check_accelerations, weighted_channels
 from vdstudy.schema.errors import InputError
 
@@ -39,7 +39,7 @@ def words(spec, value: float) -> str:
 
 def axis_weighting(direction) -> str:
     """Wb for a channel along the vertical (within 45°), Wd for a horizontal one."""
-    return "Wb" if abs(direction[2]) > np.sqrt(0.5) else "Wd"
+    return "Wb" if is_vertical(direction) else "Wd"
 
 
 def check(path: Path, loaded, spec, key: str) -> None:

@@ -18,7 +18,7 @@ import numpy as np
 
 from vdstudy.comfort import iso2631
 from vdstudy.comfort.weighting import WEIGHTINGS, weigh
-from vdstudy.metrics import window_masks
+from vdstudy.metrics import si_channels, window_masks
 from vdstudy.schema.errors import InputError
 
 OPTIONS = ("quantity", "weighting", "factors")
@@ -68,15 +68,8 @@ def check_accelerations(path: Path, loaded, spec, key: str) -> None:
 
 def weighted_channels(histories, record: dict, channels, names) -> tuple[np.ndarray, float, list[np.ndarray]]:
     """(times [s], sample step [s], each channel in m/s² weighted by its weighting `names`) of one case."""
-    from vdstudy.units import si_factor
-
-    time = np.asarray(histories["time_s"])
-    step = float(time[1] - time[0])
-    weighted = [
-        weigh(np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]), step, name)
-        for c, name in zip(channels, names, strict=True)
-    ]
-    return time, step, weighted
+    time, step, values = si_channels(histories, record, channels)
+    return time, step, [weigh(a, step, name) for a, name in zip(values, names, strict=True)]
 
 
 def check(path: Path, loaded, spec, key: str) -> None:

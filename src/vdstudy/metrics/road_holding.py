@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vdstudy.metrics import window_masks
+from vdstudy.metrics import si_channels, window_masks
 from vdstudy.schema.errors import InputError
 
 OPTIONS = ("quantity", "travel")
@@ -66,14 +66,10 @@ def check(path: Path, loaded, spec, key: str) -> None:
 
 def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel of the largest value, window, value, unit) for every window of the case."""
-    from vdstudy.units import si_factor
-
-    time = np.asarray(histories["time_s"])
-    step = float(time[1] - time[0])
-    series = {c: np.asarray(histories[c]) * si_factor(record["channels"][c]["unit"]) for c in spec.channels}
+    time, step, series = si_channels(histories, record, spec.channels)
     rows = []
     for window, inside in zip(record["windows"], window_masks(time, record["windows"]), strict=True):
-        values = [_value(spec, s[inside], s[0], step) for s in series.values()]
+        values = [_value(spec, s[inside], s[0], step) for s in series]
         largest = int(np.argmax(values))
         rows.append((spec.channels[largest], window["name"], values[largest], QUANTITIES[spec.quantity]))
     return rows

@@ -5,11 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from vdstudy.comfort.sperling import ride_index, ride_quality
-from vdstudy.metrics import window_masks
-from vdstudy.metrics.en12299 import axis_weighting
+from vdstudy.metrics import is_vertical, si_channels, window_masks
 from vdstudy.metrics.iso2631 import check_accelerations
 from vdstudy.schema.errors import InputError
 
@@ -33,13 +30,10 @@ def check(path: Path, loaded, spec, key: str) -> None:
 
 def compute(histories, record: dict, spec) -> list[tuple]:
     """(channel, window, Wz, '-') for every window of the case."""
-    from vdstudy.units import si_factor
-
     channel = spec.channels[0]
-    time = np.asarray(histories["time_s"])
-    a = np.asarray(histories[channel]) * si_factor(record["channels"][channel]["unit"])
-    lateral = axis_weighting(record["channels"][channel]["direction"]) == "Wd"
+    time, step, (a,) = si_channels(histories, record, spec.channels)
+    lateral = not is_vertical(record["channels"][channel]["direction"])
     return [
-        (channel, window["name"], ride_index(a[inside], float(time[1] - time[0]), lateral), "-")
+        (channel, window["name"], ride_index(a[inside], step, lateral), "-")
         for window, inside in zip(record["windows"], window_masks(time, record["windows"]), strict=True)
     ]
