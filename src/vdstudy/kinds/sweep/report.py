@@ -122,7 +122,8 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None
     for k, metric in enumerate(study_metrics):
         frame = grid(table, plan, metric.name)
         unit = (units or {}).get(metric.name, "-")
-        caption = f"Table {k + 1}. {metric.name}{'' if unit == '-' else f' [{unit}]'} over {row_label}" + (
+        titled = metric.name + ("" if unit == "-" else f" [{unit}]")
+        caption = f"Table {k + 1}. {titled} over {row_label}" + (
             f" (rows) and {column_label} (columns)" if column_label else ""
         )
         said = partial(value_words, metric)  # the standard's words for a value of this metric
@@ -134,7 +135,7 @@ def sweep_sections(plan: StudyPlan, table: pd.DataFrame, svg, units: dict | None
                 "table": grid_html(frame, caption, words=said if in_cells else None),
                 "words": None if in_cells else word_ranges(frame, said),
                 "figure": (
-                    svg(heat_map(frame, metric.name, row_label, column_label or metric.name))
+                    svg(heat_map(frame, titled, row_label, column_label or titled))
                     if frame.notna().to_numpy().any()
                     else None
                 ),
