@@ -23,11 +23,13 @@ from vdstudy.simulate import run_case
 
 STUDIES = ("trolleybus_10kmh_baseline", "trolleybus_43kmh_damper_variants", "platform_empty_beta_speed_sweep")
 REFERENCE = {"integrator": "runge_kutta5", "accuracy": 1e-9, "max_step": 0.001}
-# radau3 is left out: with dense output Drake aborts the process in PiecewisePolynomial::ConcatenateInTime on
-# these models (also before the force network; Drake 1.51).
+# radau3 (implicit, L-stable, its Jacobian by finite differences) runs since the states are sampled from the
+# recorded steps (vdstudy.model.step_record): Drake's own dense output aborted it in
+# PiecewisePolynomial::ConcatenateInTime on these models (Drake 1.51). Its evaluation count leaves out the one
+# per step that the step record asks for (an explicit method's next first stage, which finds it cached).
 SETTINGS = [
     {"integrator": integrator, "accuracy": accuracy, "max_step": max_step}
-    for integrator in ("runge_kutta3", "bogacki_shampine3", "runge_kutta5")
+    for integrator in ("runge_kutta3", "bogacki_shampine3", "runge_kutta5", "radau3")
     for accuracy in (1e-3, 1e-4, 1e-5)
     for max_step in (0.005, 0.02)
 ]

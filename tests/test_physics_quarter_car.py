@@ -81,10 +81,12 @@ def test_undamped_natural_frequencies_match_the_two_dof_eigenvalues(write_yaml):
     assert np.all(np.abs(zeta) < 1e-6)
 
 
-def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution(write_yaml):
+@pytest.mark.parametrize("integrator", ["runge_kutta3", "runge_kutta5", "radau3"])
+def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution(write_yaml, integrator):
     m, k, c, x0 = 100.0, 40e3, 400.0, 0.02
     vehicle = load_vehicle(one_dof(write_yaml, damping=f"{c} N s/m"))  # 100 kg, 40 kN/m
-    times, states, _ = integrate(build_system(vehicle), np.array([x0, 0.0]), 1.0, Solver(accuracy=1e-6))
+    solver = Solver(integrator=integrator, accuracy=1e-6)
+    times, states, _ = integrate(build_system(vehicle), np.array([x0, 0.0]), 1.0, solver)
     omega_n = np.sqrt(k / m)
     zeta = c / (2 * np.sqrt(k * m))
     omega_d = omega_n * np.sqrt(1 - zeta**2)
@@ -93,7 +95,9 @@ def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution
         * np.exp(-zeta * omega_n * times)
         * (np.cos(omega_d * times) + zeta * omega_n / omega_d * np.sin(omega_d * times))
     )
-    # accuracy 1e-6 reaches 2.5e-5 × x0 (measured); a 1 % error in k or c shifts the decay by about 1e-3 × x0
+    # accuracy 1e-6 reaches 1.0e-5 × x0 with RK3, 2.2e-7 with RK5 and 1.7e-6 with radau3 (measured; radau3 ran
+    # only once the states were sampled from the recorded steps); a 1 % error in k or c shifts the decay by about
+    # 1e-3 × x0
     assert np.max(np.abs(states[0] - analytic)) <= 2e-4 * x0
 
 

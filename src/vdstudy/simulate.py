@@ -20,6 +20,7 @@ from vdstudy.model import plausibility
 from vdstudy.model.channels import channel_values, tire_lift_off
 from vdstudy.model.stable_step import stable_max_step
 from vdstudy.model.statics import solve_static_equilibrium
+from vdstudy.model.step_record import StepRecord
 from vdstudy.model.system import VehicleSystem, build_system
 from vdstudy.plan import StudyPlan
 from vdstudy.scaling import scaled_vehicle
@@ -74,8 +75,9 @@ def integrate(
     output_step: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
     """Integrate from state x0 for `duration` [s]; states sampled every `output_step` [s] (default the solver's)
-    from dense output. An error-controlled explicit integrator's largest step is capped at
-    `vdstudy.model.stable_step.stable_max_step` when that is below the solver's max_step."""
+    from the steps' cubic Hermite segments (vdstudy.model.step_record). An error-controlled explicit integrator's
+    largest step is capped at `vdstudy.model.stable_step.stable_max_step` when that is below the solver's
+    max_step."""
     simulator = Simulator(system.diagram)
     simulator.get_mutable_context().SetContinuousState(x0)
     accuracy = accuracy or solver.accuracy
@@ -88,21 +90,20 @@ def integrate(
         max_step = min(solver.max_step, stable_max_step(system, x0, solver.integrator))
         integrator = ResetIntegratorFromFlags(simulator, solver.integrator, max_step)
         integrator.set_target_accuracy(accuracy)
+    steps = StepRecord(simulator, system.diagram)
     simulator.Initialize()
-    integrator.StartDenseIntegration()
     try:
         simulator.AdvanceTo(duration)
     except RuntimeError as exc:  # Drake's integrator gave up (e.g. its step fell below the minimum)
         time_reached = simulator.get_context().get_time()
         raise IntegrationError(f"the integrator failed at t = {time_reached:.4f} s: {exc}") from exc
-    trajectory = integrator.StopDenseIntegration()
     times = np.arange(0.0, duration + 1e-12, output_step or solver.output_step)
     statistics = {
         "steps": integrator.get_num_steps_taken(),
         "derivative_evaluations": integrator.get_num_derivative_evaluations(),
         "largest_step_s": integrator.get_largest_step_size_taken(),
     }
-    return times, trajectory.vector_values(times), statistics
+    return times, steps.sampled(times), statistics
 
 
 def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):

@@ -25,8 +25,10 @@ def point_accelerations(system: VehicleSystem, channels, times: np.ndarray, stat
     # per sample and body: rotation R_WB (3 × 3), angular velocity ω and acceleration α, origin acceleration a_Bo
     rotation = np.empty((times.size, len(bodies), 3, 3))
     kinematics = np.empty((times.size, len(bodies), 3, 3))  # rows: ω, α, a_Bo
+    system.set_state(context, states[:, 0], float(times[0]))  # and the load factor, the same at every sample
     for j, t in enumerate(times):
-        system.set_state(context, states[:, j], float(t))
+        context.SetTime(float(t))
+        context.SetContinuousState(states[:, j])
         for k, body in enumerate(drake_bodies):
             rotation[j, k] = plant.EvalBodyPoseInWorld(plant_context, body).rotation().matrix()
             kinematics[j, k, 0] = plant.EvalBodySpatialVelocityInWorld(plant_context, body).rotational()

@@ -1,0 +1,49 @@
+"""The integrator's accepted steps, recorded by a simulator monitor, and their cubic Hermite interpolation.
+
+This is Drake's own dense output of its Runge-Kutta integrators (a cubic Hermite segment per step from the states
+and time derivatives at both ends; identical to 1e-16 on the default studies) at a fraction of its cost: Drake's
+dense output builds a polynomial matrix per step and evaluates the derivative at the step's end once more, while
+the monitor asks the diagram for that derivative in the context the next step starts from, so the integrator's
+first stage finds it in the context's cache (three evaluations a step of RK3 instead of four).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.framework import EventStatus
+
+
+class StepRecord:
+    """Time [s], state and state derivative at the start and at the end of every accepted step of `simulator`."""
+
+    def __init__(self, simulator, diagram):
+        self._times: list[float] = []
+        self._states: list[np.ndarray] = []
+        self._rates: list[np.ndarray] = []
+
+        def monitor(context):
+            self._times.append(context.get_time())
+            self._states.append(context.get_continuous_state_vector().CopyToVector())
+            self._rates.append(diagram.EvalTimeDerivatives(context).CopyToVector())
+            return EventStatus.Succeeded()
+
+        simulator.set_monitor(monitor)
+
+    def sampled(self, times: np.ndarray) -> np.ndarray:
+        """States (state size × samples) at `times` [s] within the recorded span, by the cubic Hermite segment
+        of the step each time falls in (a time on a step boundary: the later step's start, the same value)."""
+        knots = np.asarray(self._times)
+        keep = np.append(np.diff(knots) > 0.0, True)  # a zero-length step (if any) adds no segment
+        knots = knots[keep]
+        states, rates = np.array(self._states)[keep].T, np.array(self._rates)[keep].T
+        times = np.clip(times, knots[0], knots[-1])  # as Drake's piecewise polynomials: no extrapolation
+        k = np.clip(np.searchsorted(knots, times, side="right") - 1, 0, knots.size - 2)
+        h = knots[k + 1] - knots[k]
+        s = (times - knots[k]) / h
+        s2, s3 = s * s, s * s * s
+        return (
+            (2 * s3 - 3 * s2 + 1) * states[:, k]
+            + (s3 - 2 * s2 + s) * h * rates[:, k]
+            + (3 * s2 - 2 * s3) * states[:, k + 1]
+            + (s3 - s2) * h * rates[:, k + 1]
+        )
