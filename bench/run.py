@@ -12,7 +12,6 @@ study (results/ is brought up to date first, as by `make run`, which takes long 
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import platform
 import resource
@@ -23,6 +22,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from vdstudy.workers import job_wall_time
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "studies/trolleybus_10kmh_baseline.yaml"
@@ -152,7 +153,7 @@ def _wall(command: list[str], cwd: Path = ROOT) -> float:
 
 
 def job_overhead() -> dict:
-    """Simulate jobs of the small study, one at a time: job wall time (Snakemake's benchmark) − the case's own
+    """Simulate jobs of the small study, one at a time: job wall time (the last line of its log) − the case's own
     wall time in process (model, statics, simulation, channels: `case_wall_s` of its record)."""
     with tempfile.TemporaryDirectory() as folder:
         study = Path(folder) / "study.yaml"
@@ -161,13 +162,9 @@ def job_overhead() -> dict:
             [*SNAKEMAKE, "--cores", "1", "--config", f"studies={study}"], check=True, cwd=folder, capture_output=True
         )
         overheads = []
-        for benchmark in Path(folder).glob("benchmarks/simulate/*/*.tsv"):
-            with benchmark.open() as rows:
-                job_wall = float(next(csv.DictReader(rows, delimiter="\t"))["s"])
-            record = json.loads(
-                Path(folder, "results", benchmark.parent.name, "cases", f"{benchmark.stem}.json").read_text()
-            )
-            overheads.append(job_wall - record["statistics"]["case_wall_s"])
+        for log in Path(folder).glob("logs/simulate/*/*.log"):
+            record = json.loads(Path(folder, "results", log.parent.name, "cases", f"{log.stem}.json").read_text())
+            overheads.append(job_wall_time(log) - record["statistics"]["case_wall_s"])
     imports = best_of(lambda: _wall([sys.executable, "-c", "import vdstudy.cli, vdstudy.simulate"]), 3)
     bare = best_of(lambda: _wall([sys.executable, "-c", "pass"]), 3)
     return {

@@ -13,9 +13,10 @@ import tempfile
 import time
 from pathlib import Path
 
-import pandas as pd
 import yaml
 from run import ROOT, SNAKEMAKE, merge_figures  # bench/run.py: the workflow with the local profile
+
+from vdstudy.workers import job_wall_time
 
 CORES = 2
 
@@ -37,7 +38,7 @@ def without_checks(study: Path, name: str, folder: Path, drop: tuple[str, ...] =
 
 
 def timed_run(study: Path, name: str, analysis: str, folder: Path) -> dict:
-    """Wall time of the study up to its analysis file, and its simulate jobs' times (benchmark files)."""
+    """Wall time of the study up to its analysis file, and its simulate jobs' wall times (their logs' last line)."""
     command = [
         *SNAKEMAKE,
         "--cores",
@@ -52,8 +53,7 @@ def timed_run(study: Path, name: str, analysis: str, folder: Path) -> dict:
     start = time.perf_counter()
     subprocess.run(command, cwd=folder, check=True, capture_output=True)
     wall = time.perf_counter() - start
-    jobs = sorted((folder / f"benchmarks/simulate/{name}").glob("*.tsv"))
-    times = [float(pd.read_csv(job, sep="\t")["s"].iloc[0]) for job in jobs]
+    times = [job_wall_time(log) for log in sorted((folder / f"logs/simulate/{name}").glob("*.log"))]
     bound = 1.2 * sum(times) / CORES + 10.0
     return {
         f"{name}_wall_s": wall,

@@ -1,5 +1,8 @@
 # A simulate job hands its case to the run's warm worker processes (vdstudy.workers: one per core, imports paid
 # once per worker, not per job); under the local profile run: blocks execute in threads of this process.
+# No benchmark: in a thread, Snakemake's benchmark samples this process and all its children twice a second
+# (35-45 % of Snakemake's own CPU time in a make run, none of it about the case); the case record has the
+# case's wall and CPU time and the job's log its wall time.
 rule simulate:
     input:
         get_case_inputs,
@@ -8,8 +11,6 @@ rule simulate:
         record="results/{study}/cases/{case}.json",
     log:
         "logs/simulate/{study}/{case}.log",
-    benchmark:
-        "benchmarks/simulate/{study}/{case}.tsv"
     resources:
         mem_mb=1000,
         runtime=30,

@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 
 from tests.conftest import ROOT
+from vdstudy.workers import job_wall_time
 
 pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
 
@@ -84,7 +85,9 @@ def test_a_tiny_study_runs_end_to_end_in_parallel(tmp_path):
     index = (tmp_path / "results/index.html").read_text()
     for link in ("quarter_car_two_obstacles/report.html", "quarter_car_two_obstacles/report.pdf"):
         assert f'href="{link}"' in index
-    assert (tmp_path / "logs/simulate/quarter_car_two_obstacles/baseline.log").exists()
+    # a simulate job's log ends with its wall time, which is more than its case's own
+    job_wall = job_wall_time(tmp_path / "logs/simulate/quarter_car_two_obstacles/baseline.log")
+    assert record["statistics"]["case_wall_s"] < job_wall < record["statistics"]["case_wall_s"] + 60
     # a deleted study folder is made again although the index is up to date (Snakemake does not remake a missing
     # intermediate file below an up-to-date target: the reports are targets of their own)
     shutil.rmtree(out)

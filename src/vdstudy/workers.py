@@ -24,6 +24,7 @@ from pathlib import Path
 
 TASKS_PER_WORKER = 500  # a worker is replaced after this many cases, so nothing it accumulates grows unbounded
 OWNER_CHECK_S = 1.0  # [s] how often a worker checks that the process that started it is alive
+JOB_WALL_TIME = "job wall time [s]: "  # the last line of a simulate job's log
 
 _lock = threading.Lock()
 _pool: ProcessPoolExecutor | None = None
@@ -107,8 +108,10 @@ def _executor(workers: int) -> ProcessPoolExecutor:
 
 
 def simulate_in_worker(workers: int, study: str, case: str, parquet: str, record: str, log: str) -> None:
-    """Run a simulate job in the run's pool of `workers` processes and wait for it; raise if its worker died while
-    it ran (a pool found broken before, by a worker that died idle, is started again)."""
+    """Run a simulate job in the run's pool of `workers` processes and wait for it, then add its wall time to its
+    log (`job_wall_time`); raise if its worker died while it ran (a pool found broken before, by a worker that died
+    idle, is started again)."""
+    start = time.perf_counter()
     for _ in range(2):
         pool = _executor(workers)
         try:
@@ -117,11 +120,23 @@ def simulate_in_worker(workers: int, study: str, case: str, parquet: str, record
             _discard(pool)
             continue
         try:
-            return future.result()
+            future.result()
+            with open(log, "a") as stream:
+                stream.write(f"{JOB_WALL_TIME}{time.perf_counter() - start:.4f}\n")
+            return
         except BrokenProcessPool as exc:
             _discard(pool)
             raise RuntimeError(f"the worker process running case {case} of {study} died (see {log})") from exc
     raise RuntimeError(f"no worker process could start for case {case} of {study}")
+
+
+def job_wall_time(log: Path) -> float:
+    """Wall time [s] of the simulate job whose log is `log`: from handing its case to a worker to having its
+    files, as seen by the thread of Snakemake that runs the job."""
+    last = log.read_text().rstrip().rsplit("\n", 1)[-1]
+    if not last.startswith(JOB_WALL_TIME):
+        raise ValueError(f"{log}: no job wall time on its last line")
+    return float(last.removeprefix(JOB_WALL_TIME))
 
 
 def _discard(pool: ProcessPoolExecutor) -> None:
