@@ -1,10 +1,11 @@
 """The integrator's accepted steps, recorded by a simulator monitor, and their cubic Hermite interpolation.
 
 This is Drake's own dense output of its Runge-Kutta integrators (a cubic Hermite segment per step from the states
-and time derivatives at both ends; identical to 1e-16 on the default studies) at a fraction of its cost: Drake's
-dense output builds a polynomial matrix per step and evaluates the derivative at the step's end once more, while
-the monitor asks the diagram for that derivative in the context the next step starts from, so the integrator's
-first stage finds it in the context's cache (three evaluations a step of RK3 instead of four).
+and time derivatives at both ends; 2e-17 apart on a platform sweep case, whose steps are the same either way)
+at a fraction of its cost: Drake's dense output builds a polynomial matrix per step and evaluates the derivative
+at the step's end once more, while the monitor asks the diagram for that derivative in the context the next step
+starts from, so the integrator's first stage finds it in the context's cache (three evaluations a step of RK3
+instead of four).
 """
 
 from __future__ import annotations
