@@ -21,7 +21,8 @@ def timing(track: RandomTrack, speed: float, vehicle) -> tuple[float, tuple[Wind
 
 def describe(track: RandomTrack) -> str:
     """One sentence for the report."""
-    rails = "the same on both rails" if track.same_on_both_rails else "independent on the two rails"
+    tracks = "wheel tracks" if track.psd == "iso8608" else "rails"  # ISO 8608 profiles are roads, FRA's rail
+    rails = f"the same on both {tracks}" if track.same_on_both_rails else f"independent on the two {tracks}"
     band = f"{track.shortest_wavelength:g} – {track.longest_wavelength:g} m"
     return (
         f"random vertical irregularities, {track.psd.upper()} class {track.profile_class} PSD, "
