@@ -56,12 +56,8 @@ def get_study_inputs(wildcards):
     return [str(p) for p in PLANS[wildcards.study].loaded.input_files()]
 
 
-# A case depends on its fingerprint (params) and on the vehicle files, not on the study file's mtime: an edit of
-# the study reruns only the cases it changes.
-def get_case_inputs(wildcards):
-    return [str(p) for p in PLANS[wildcards.study].case_input_files()]
-
-
+# A case depends on its fingerprint (params: the case, and the content of the vehicle files), not on any file's
+# mtime: an edit of the study or vehicle reruns only the cases it changes.
 def get_case_fingerprint(wildcards):
     plan = PLANS[wildcards.study]
     return plan.fingerprint(plan.case(wildcards.case))

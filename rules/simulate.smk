@@ -3,9 +3,9 @@
 # No benchmark: in a thread, Snakemake's benchmark samples this process and all its children twice a second
 # (35-45 % of Snakemake's own CPU time in a make run, none of it about the case); the case record has the
 # case's wall and CPU time and the job's log its wall time.
+# No input files: the vehicle file's and its tables' content is part of the fingerprint (vdstudy.plan), because
+# Snakemake stats every ready job's inputs in every scheduling round (half its CPU time at 5,000 cases).
 rule simulate:
-    input:
-        get_case_inputs,
     output:
         histories="results/{study}/cases/{case}.parquet",
         record="results/{study}/cases/{case}.json",

@@ -8,7 +8,7 @@ import shutil
 import pandas as pd
 import pytest
 
-from tests.workflow import LOCAL, RESULTS, record_times, snakemake, study_folder
+from tests.workflow import LOCAL, RESULTS, ROOT, record_times, snakemake, study_folder
 
 pytestmark = pytest.mark.slow  # workflow runs or long simulations (make test-quick skips them)
 
@@ -43,3 +43,18 @@ def test_an_edit_reruns_only_the_cases_it_changes(local_run, tmp_path):
     assert "simulate" not in planned_jobs(folder)
     study_folder(folder, NEW_STEP, ("{position: 6 m, side: both}", "{position: 7 m, side: both}"))
     assert planned_jobs(folder)["simulate"] == 9
+
+
+def test_the_vehicle_file_reruns_the_cases_by_its_content_not_its_time(local_run, tmp_path):
+    folder = tmp_path / "run"
+    shutil.copytree(local_run, folder)
+    vehicle = folder / "quarter_car.yaml"
+    shutil.copy(ROOT / "vehicles/quarter_car.yaml", vehicle)
+    # the study names an identical copy, touched now: no case reruns, only the steps that read the study file
+    study_folder(folder, (f"{ROOT}/vehicles/quarter_car.yaml", vehicle.name))
+    assert "simulate" not in planned_jobs(folder)
+    vehicle.touch()
+    assert "simulate" not in planned_jobs(folder)
+    # a new sprung mass changes every case, the checks included
+    vehicle.write_text(vehicle.read_text().replace("mass: 250 kg", "mass: 260 kg"))
+    assert planned_jobs(folder)["simulate"] == len(record_times(folder)) == 7

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import asdict, dataclass, replace
+from functools import cached_property
 from pathlib import Path
 
 from vdstudy.cases import Case, Offset, Window
@@ -55,29 +56,40 @@ class StudyPlan:
         raise KeyError(f"study {self.name!r} has no case {name!r}")
 
     def fingerprint(self, case: Case) -> str:
-        """Everything of the study file that determines `case`'s result, as JSON (the simulate rule's params).
+        """Everything that determines `case`'s result, as JSON (the simulate rule's params, which Snakemake
+        compares to decide a rerun): the case, the monitored channels, `speed`, `excitation` and `solver` of the
+        study file, its spectral metrics, and the digest of the vehicle file's and its tables' content
+        (`inputs_digest`).
 
-        The vehicle file and its tables are the rule's input files; the rest of the study file (title, reference,
-        the sensitivity block beyond the case's scales, the metrics other than spectral ones, ...) does not rerun
-        the case.
+        The rest of the study file (title, reference, the sensitivity block beyond the case's scales, the metrics
+        other than spectral ones, ...) does not rerun the case, and a vehicle file touched but not changed does
+        not either.
         """
         simulated = self.loaded.study.model_dump(mode="json", include={"speed", "excitation", "solver"})
         # the simulate job evaluates the spectral metrics (vdstudy.metrics.spectral), so they rerun the case
         spectral = [m.model_dump(mode="json") for m in self.loaded.study.metrics if m.kind == "spectral"]
-        payload = {"case": asdict(case), "channels": self.loaded.channels, **simulated}
+        payload = {"case": asdict(case), "channels": self.loaded.channels, "inputs": self.inputs_digest, **simulated}
         return json.dumps(payload | ({"spectral": spectral} if spectral else {}), sort_keys=True)
 
     def case_input_files(self) -> list[Path]:
-        """The files every case's result depends on besides its fingerprint: the vehicle file and its tables."""
+        """The files every case's result depends on besides the study file: the vehicle file and its tables."""
         other = {self.loaded.path, self.loaded.reference_path, *self.loaded.data_files()}
         return [path for path in self.loaded.input_files() if path not in other]
 
-    def inputs_hash(self, case: Case) -> str:
-        """First 16 hex digits of the SHA-256 of the case's fingerprint and of its input files' content."""
-        digest = hashlib.sha256(self.fingerprint(case).encode())
+    @cached_property
+    def inputs_digest(self) -> str:
+        """SHA-256 (hex) of the content of `case_input_files`, read once per plan: the simulate jobs have no input
+        files, because Snakemake stats and sizes every ready job's inputs in every scheduling round (about half
+        of its own CPU time in a study of 5,000 cases)."""
+        digest = hashlib.sha256()
         for path in self.case_input_files():
-            digest.update(path.read_bytes())
-        return digest.hexdigest()[:16]
+            content = path.read_bytes()
+            digest.update(len(content).to_bytes(8, "little") + content)
+        return digest.hexdigest()
+
+    def inputs_hash(self, case: Case) -> str:
+        """First 16 hex digits of the SHA-256 of the case's fingerprint (which has its input files' digest)."""
+        return hashlib.sha256(self.fingerprint(case).encode()).hexdigest()[:16]
 
 
 def _duration_and_windows(loaded: LoadedStudy, speed: float | None) -> tuple[float, tuple[Window, ...]]:
