@@ -39,5 +39,6 @@ rule analyse:
         results=lambda wildcards: f"results/{wildcards.study}",
     run:
         shell(
-            "{PYTHON:q} -m vdstudy analyse --study {params.study:q} --results {params.results:q} 2> {log:q}"
+            "{PYTHON:q} -m vdstudy analyse --study {params.study:q} --results {params.results:q} "
+            "--only {wildcards.analysis:q} 2> {log:q}"
         )

@@ -41,6 +41,8 @@ def _analyse(args) -> int:
     plan = make_plan(args.study)
     results = Path(args.results)
     for filename, analysis in study_kind(plan.loaded.study.kind).analyses.items():
+        if args.only and Path(filename).stem != args.only:
+            continue
         table = resolve(analysis)(plan, results)
         atomic_write(results / filename, lambda p, table=table: table.to_csv(p, index=False, float_format="%.6g"))
     return 0
@@ -98,6 +100,7 @@ def main(argv: list[str] | None = None) -> int:
     analyse = commands.add_parser("analyse", help="the study kind's analysis of extremes.csv (e.g. sensitivity.csv)")
     analyse.add_argument("--study", required=True)
     analyse.add_argument("--results", required=True)
+    analyse.add_argument("--only", help="one of the kind's result files, by name without '.csv' (default: all)")
     analyse.set_defaults(run=_analyse)
     drive = commands.add_parser(
         "drive", help="run a study whose kind decides its cases while it runs (e.g. fit an identification)"
