@@ -25,7 +25,15 @@ from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.study import StudyFields
 
 ENTRY_POINT_GROUP = "vdstudy.kinds"
-BUILT_IN = ("baseline", "sensitivity", "variants", "critical_damping", "sweep", "identification")
+BUILT_IN = (
+    "baseline",
+    "sensitivity",
+    "variants",
+    "critical_damping",
+    "sweep",
+    "identification",
+    "global_sensitivity",
+)
 
 
 def _no_check(path: Path, loaded):

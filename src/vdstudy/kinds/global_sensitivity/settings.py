@@ -1,0 +1,95 @@
+"""The `global_sensitivity:` block of a study: the factors, their distributions, the method and its sample."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from vdstudy.scaling import SIDE_SEPARATOR
+from vdstudy.schema.quantities import Strict
+
+METHODS = ("morris", "sobol")
+
+
+class Factor(Strict):
+    """One input of the global analysis: a parameter group's scale factor (of its whole laws or one `part`), or
+    its common linear rate in a unit (`unit`, e.g. 'kN s/m': the values are then rates, not factors).
+
+    uniform: `low` … `high`; normal: `mean`, `std`; truncated_normal: `mean`, `std` cut to `low` … `high`.
+    """
+
+    group: str = Field(description="a parameter group of the vehicle file")
+    part: Literal["whole", "rebound", "compression"] = "whole"
+    distribution: Literal["uniform", "normal", "truncated_normal"] = "uniform"
+    low: float | None = None
+    high: float | None = None
+    mean: float | None = None
+    std: float | None = Field(default=None, gt=0)
+    unit: str | None = Field(default=None, description="the values are the group's linear rate in this unit")
+
+    @model_validator(mode="after")
+    def _fields_of_the_distribution(self):
+        needs = {
+            "uniform": ("low", "high"),
+            "normal": ("mean", "std"),
+            "truncated_normal": ("low", "high", "mean", "std"),
+        }[self.distribution]
+        given = {name for name in ("low", "high", "mean", "std") if getattr(self, name) is not None}
+        if given != set(needs):
+            raise ValueError(f"a {self.distribution} factor gives {', '.join(needs)} (got {', '.join(sorted(given))})")
+        if self.low is not None and not self.low < self.high:
+            raise ValueError(f"low must be below high (got {self.low:g} … {self.high:g})")
+        if self.distribution == "truncated_normal" and not self.low <= self.mean <= self.high:
+            raise ValueError("the mean of a truncated normal factor must lie within low … high")
+        return self
+
+    @property
+    def label(self) -> str:
+        """The factor's name in tables and as a case scale: 'Sha_front', or 'Sha_rear@rebound' for one side."""
+        return self.group if self.part == "whole" else f"{self.group}{SIDE_SEPARATOR}{self.part}"
+
+
+class Output(Strict):
+    """Rows of the study's metrics table whose indices are computed: a metric ('min', 'max' or one of the
+    study's `metrics:`), optionally on some channels and windows only."""
+
+    metric: str
+    channels: tuple[str, ...] = ()
+    windows: tuple[str, ...] = ()
+
+
+class GlobalSensitivity(Strict):
+    """Morris elementary effects or Sobol indices (SALib) of every selected per-case metric over the factors.
+
+    morris: `samples` trajectories of `levels` levels, each len(factors) + 1 cases; uniform factors only.
+    sobol: Saltelli's design on `samples` base points (a power of two), len(factors) + 2 cases each
+    (2 len(factors) + 2 with `second_order`). Confidence intervals by `bootstrap` resamples at `confidence`.
+    The nominal point and a one-at-a-time step of every factor (`relative_step`, eq. 5 of Polach & Hajžman 2008)
+    are run beside, for the comparison of the rankings.
+    """
+
+    method: Literal["morris", "sobol"]
+    factors: tuple[Factor, ...] = Field(min_length=2)
+    samples: int = Field(ge=2, description="morris: trajectories; sobol: base sample, a power of two")
+    levels: int = Field(default=4, ge=2, description="morris: grid levels")
+    second_order: bool = False
+    seed: int = 0
+    bootstrap: int = Field(default=1000, ge=100)
+    confidence: float = Field(default=0.95, gt=0, lt=1)
+    relative_step: float = Field(default=0.1, gt=0, lt=1, description="the one-at-a-time comparison's step")
+    outputs: tuple[Output, ...] = Field(default=(), description="default: every row of metrics.csv")
+
+    @model_validator(mode="after")
+    def _sample(self):
+        n = self.samples
+        if self.method == "sobol" and n & (n - 1):
+            raise ValueError(f"samples: a Sobol base sample is a power of two (got {n}; e.g. {1 << n.bit_length()})")
+        if self.method == "morris" and any(f.distribution != "uniform" for f in self.factors):
+            raise ValueError("factors: Morris screening samples uniform ranges (give low and high)")
+        if self.method == "morris" and self.second_order:
+            raise ValueError("second_order: Sobol indices only")
+        labels = [f.label for f in self.factors]
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"factors: each group (and part) once (got {labels})")
+        return self

@@ -1,0 +1,221 @@
+"""Global sensitivity (kind global_sensitivity): the analysis path against closed forms, the rule for cases that
+did not complete, and bad input."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tests.workflow import LOCAL, ROOT, snakemake
+from vdstudy.kinds.global_sensitivity import KEY, block_size, design_rows, sample_name
+from vdstudy.kinds.global_sensitivity.analysis import indices
+from vdstudy.kinds.global_sensitivity.design import sample
+from vdstudy.kinds.global_sensitivity.settings import GlobalSensitivity
+from vdstudy.plan import make_plan
+from vdstudy.schema.errors import InputError
+
+ISHIGAMI_A, ISHIGAMI_B = 7.0, 0.1
+
+
+def settings(method: str, bounds, samples: int, **more) -> GlobalSensitivity:
+    factors = [{"group": f"x{k + 1}", "low": low, "high": high} for k, (low, high) in enumerate(bounds)]
+    return GlobalSensitivity(method=method, factors=factors, samples=samples, seed=11, **more)
+
+
+def ishigami(x: np.ndarray) -> np.ndarray:
+    return np.sin(x[:, 0]) + ISHIGAMI_A * np.sin(x[:, 1]) ** 2 + ISHIGAMI_B * x[:, 2] ** 4 * np.sin(x[:, 0])
+
+
+def ishigami_indices() -> tuple[np.ndarray, np.ndarray]:
+    """Closed-form S1 and ST of the Ishigami function on [-π, π]³ (Ishigami & Homma 1990; Sobol' & Levitan
+    1999): V1 = (1 + b π⁴/5)²/2, V2 = a²/8, V13 = b² π⁸ (1/18 − 1/50), V = V1 + V2 + V13."""
+    a, b, pi = ISHIGAMI_A, ISHIGAMI_B, np.pi
+    v1 = 0.5 * (1 + b * pi**4 / 5) ** 2
+    v2 = a**2 / 8
+    v13 = b**2 * pi**8 * (1 / 18 - 1 / 50)
+    v = v1 + v2 + v13
+    return np.array([v1, v2, 0.0]) / v, np.array([v1 + v13, v2, v13]) / v
+
+
+def test_sobol_indices_of_the_ishigami_function_within_their_bootstrap_intervals():
+    spec = settings("sobol", [(-np.pi, np.pi)] * 3, 4096)
+    x = sample(spec)
+    result = indices(spec, x, ishigami(x))
+    s1, st = ishigami_indices()
+    assert result["blocks_used"] == 4096 and result["blocks_left_out"] == 0
+    for k in range(3):
+        for name, exact in (("S1", s1[k]), ("ST", st[k])):
+            value, half_width = result[(f"x{k + 1}", name)]
+            assert abs(value - exact) <= half_width, (k, name, value, exact, half_width)
+            assert half_width < 0.05
+
+
+def test_morris_mu_star_of_a_linear_model_is_the_coefficient_times_the_range():
+    coefficients = np.array([3.0, -0.5, 0.0, 12.0])
+    bounds = [(0.8, 1.2), (0.5, 1.5), (0.9, 1.1), (0.95, 1.0)]
+    spec = settings("morris", bounds, 20)
+    x = sample(spec)
+    result = indices(spec, x, x @ coefficients + 4.0)
+    for k, (c, (low, high)) in enumerate(zip(coefficients, bounds, strict=True)):
+        assert result[(f"x{k + 1}", "mu_star")][0] == pytest.approx(abs(c) * (high - low), abs=1e-9)
+        assert result[(f"x{k + 1}", "sigma")][0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_case_that_did_not_complete_leaves_out_its_whole_block():
+    spec = settings("sobol", [(-np.pi, np.pi)] * 3, 256)
+    x = sample(spec)
+    y = ishigami(x)
+    size = block_size(spec)
+    failed = y.copy()
+    failed[[3, 7 * size + 1, 7 * size + 4]] = np.nan  # rows of blocks 0 and 7
+    result = indices(spec, x, failed)
+    assert (result["blocks_used"], result["blocks_left_out"]) == (254, 2)
+    kept = np.delete(np.arange(y.size).reshape(-1, size), [0, 7], axis=0).ravel()
+    expected = indices(spec, x[kept], y[kept])
+    for key, value in result.items():
+        if isinstance(key, tuple):
+            assert value == pytest.approx(expected[key]), key
+
+
+def test_too_few_complete_blocks_give_no_indices():
+    spec = settings("morris", [(0.9, 1.1)] * 2, 3)
+    x = sample(spec)
+    y = x.sum(axis=1)
+    y[[0, 4]] = np.nan  # trajectories 0 and 1 of 3
+    result = indices(spec, x, y)
+    assert result == {"blocks_used": 1, "blocks_left_out": 2}
+
+
+@pytest.mark.parametrize(
+    ("method", "samples", "more", "message"),
+    [
+        ("sobol", 100, {}, "power of two"),
+        ("morris", 4, {"factors": [{"group": "a", "mean": 1.0, "std": 0.1, "distribution": "normal"}]}, "uniform"),
+    ],
+)
+def test_settings_refuse_a_design_that_cannot_be_sampled(method, samples, more, message):
+    factors = more.pop("factors", []) + [{"group": "b", "low": 0.9, "high": 1.1}, {"group": "c", "low": 1, "high": 2}]
+    with pytest.raises(ValueError, match=message):
+        GlobalSensitivity(method=method, factors=factors, samples=samples, **more)
+
+
+GS_FIXTURE = ROOT / "tests/fixtures/quarter_car_morris.yaml"
+# suspension stiffness down to 5 %: below about 35 % the spring cannot carry the body (the statics fail), so the
+# trajectories that visit the lowest level do not complete
+TOO_SOFT = (
+    "{group: suspension_stiffness, low: 0.8, high: 1.2}",
+    "{group: suspension_stiffness, low: 0.05, high: 1.25}",
+)
+
+
+def study_text(*replacements: tuple[str, str]) -> str:
+    text = GS_FIXTURE.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/")
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new)
+    return text
+
+
+def hand_mu_star(design: np.ndarray, y: np.ndarray, ranges: np.ndarray) -> np.ndarray:
+    """μ* by the definition, over the trajectories (rows of len(factors) + 1) with every case complete: each step
+    changes one factor by Δx, its elementary effect is Δy / (Δx / range)."""
+    d = design.shape[1]
+    effects = [[] for _ in range(d)]
+    for start in range(0, y.size, d + 1):
+        rows = slice(start, start + d + 1)
+        if not np.isfinite(y[rows]).all():
+            continue
+        dx, dy = np.diff(design[rows], axis=0), np.diff(y[rows])
+        for step in range(d):
+            k = int(np.flatnonzero(dx[step])[0])
+            effects[k].append(dy[step] / (dx[step, k] / ranges[k]))
+    return np.array([np.mean(np.abs(e)) for e in effects])
+
+
+@pytest.mark.slow
+def test_a_morris_study_with_failed_cases_through_the_workflow(tmp_path):
+    (tmp_path / "study.yaml").write_text(study_text(TOO_SOFT))
+    snakemake(tmp_path, *LOCAL)
+    results = tmp_path / "results/quarter_car_morris"
+    plan = make_plan(tmp_path / "study.yaml")
+    settings = plan.loaded.study.global_sensitivity
+    design = design_rows(plan)
+    metrics = pd.read_csv(results / "metrics.csv")
+    table = pd.read_csv(results / "global_sensitivity.csv")
+    names = [sample_name(i) for i in range(len(design))]
+    failed = [n for n in names if n not in set(metrics["case"])]
+    assert failed, "the design visits the lowest stiffness level"
+    trajectories = {int(n.removeprefix("sample")) // 4 for n in failed}
+    assert set(table["blocks_left_out"]) == {len(trajectories)}
+    assert set(table["blocks_used"]) == {settings.samples - len(trajectories)}
+    ranges = np.array([f.high - f.low for f in settings.factors])
+    values = metrics.set_index(["metric", "channel", "window", "case"])["value"]
+    for (metric, channel, window), rows in table[table["index"] == "mu_star"].groupby(KEY, sort=False):
+        y = np.array([values.get((metric, channel, window, n), np.nan) for n in names])
+        expected = hand_mu_star(design, y, ranges)
+        got = rows.set_index("factor")["value"][[f.label for f in settings.factors]].to_numpy()
+        assert got == pytest.approx(expected, rel=1e-5), (metric, channel, window)
+    report = (results / "report.html").read_text()
+    assert f"{len(failed)} of {len(names)} cases of the design did not complete" in report
+    assert "Global ranking beside the one-at-a-time ranking" in report
+
+
+def bad_study(tmp_path, *replacements) -> Path:
+    path = tmp_path / "study.yaml"
+    path.write_text(study_text(*replacements))
+    return path
+
+
+@pytest.mark.parametrize(
+    ("replacements", "fragments"),
+    [
+        (
+            [("{group: tire_stiffness, low: 0.9, high: 1.1}", "{group: tyre_stiffness, low: 0.9, high: 1.1}")],
+            ["global_sensitivity.factors[2].group", "'tyre_stiffness' is not a parameter group"],
+        ),
+        (
+            [
+                ("method: morris\n  samples: 4", "method: sobol\n  samples: 8"),
+                (
+                    "{group: tire_stiffness, low: 0.9, high: 1.1}",
+                    "{group: tire_stiffness, distribution: normal, mean: 1.0, std: 0.4}",
+                ),
+            ],
+            ["global_sensitivity.factors[2]", "makes its laws zero or negative"],
+        ),
+        (
+            [("{group: suspension_damping, low: 0.5, high: 1.5}", "{group: suspension_damping, low: -0.5, high: 1.5}")],
+            ["global_sensitivity.factors[1]", "makes its laws zero or negative"],
+        ),
+        ([("method: morris\n  samples: 4", "method: sobol\n  samples: 12")], ["global_sensitivity", "power of two"]),
+        ([("seed: 7", "seed: 7\n  outputs: [{metric: kdv}]")], ["global_sensitivity.outputs[0].metric", "'kdv'"]),
+        (
+            [("seed: 7", "seed: 7\n  outputs: [{metric: max, channels: [tire_force]}]")],
+            ["global_sensitivity.outputs[0].channels[0]", "'tire_force'"],
+        ),
+        (
+            [("seed: 7", "seed: 7\n  outputs: [{metric: max, windows: [obstacle_9]}]")],
+            ["global_sensitivity.outputs[0].windows[0]", "'obstacle_9' is not a window"],
+        ),
+        (
+            [
+                (
+                    "{group: suspension_damping, low: 0.5, high: 1.5}",
+                    "{group: suspension_damping, low: 1, high: 3, unit: kN/m}",
+                )
+            ],
+            ["global_sensitivity.factors[1].unit"],
+        ),
+    ],
+)
+def test_bad_input_names_the_file_and_the_key(tmp_path, replacements, fragments):
+    path = bad_study(tmp_path, *replacements)
+    with pytest.raises(InputError) as caught:
+        make_plan(path)
+    message = str(caught.value)
+    assert message.startswith(str(path)), message
+    for fragment in fragments:
+        assert fragment in message, message
