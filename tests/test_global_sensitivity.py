@@ -8,9 +8,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from tests.workflow import LOCAL, ROOT, snakemake
-from vdstudy.kinds.global_sensitivity import KEY, block_size, design_rows, sample_name
+from vdstudy.factors import KEY, design_rows, sample_name
+from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.kinds.global_sensitivity.analysis import indices
 from vdstudy.kinds.global_sensitivity.design import sample
 from vdstudy.kinds.global_sensitivity.settings import GlobalSensitivity
@@ -142,7 +144,7 @@ def test_a_morris_study_with_failed_cases_through_the_workflow(tmp_path):
     results = tmp_path / "results/quarter_car_morris"
     plan = make_plan(tmp_path / "study.yaml")
     settings = plan.loaded.study.global_sensitivity
-    design = design_rows(plan)
+    design = design_rows(plan, settings.factors)
     metrics = pd.read_csv(results / "metrics.csv")
     table = pd.read_csv(results / "global_sensitivity.csv")
     names = [sample_name(i) for i in range(len(design))]
@@ -219,3 +221,104 @@ def test_bad_input_names_the_file_and_the_key(tmp_path, replacements, fragments)
     assert message.startswith(str(path)), message
     for fragment in fragments:
         assert fragment in message, message
+
+
+# A vehicle closed form: a mass on two parallel springs (40 and 20 kN/m, factors a and b, each uniform on
+# 0.5 … 1.5) under a static load of 1 kN deflects by δ = F / (k1 a + k2 b). Its Sobol indices are integrals of
+# that closed form over the square, here by Gauss-Legendre quadrature (64 nodes a side: exact to rounding for
+# this smooth integrand).
+K1, K2, LOAD = 40e3, 20e3, 1e3  # N/m, N/m, N
+TWO_SPRINGS = {
+    "name": "two_springs",
+    "gravity": "0 m/s^2",
+    "bodies": [{"name": "mass", "mass": "100 kg", "center_of_mass": ["0 m", "0 m", "1 m"]}],
+    "joints": [
+        {"name": "guide", "kind": "prismatic", "parent": "world", "child": "mass", "location": ["0 m", "0 m", "1 m"]}
+        | {"axis": [0, 0, 1]}
+    ],
+    "force_elements": [
+        {
+            "name": name,
+            "kind": "spring",
+            "a": {"body": "world", "point": ["0 m", "0 m", "0 m"]},
+            "b": {"body": "mass", "point": ["0 m", "0 m", "1 m"]},
+            "stiffness": {"kind": "linear", "rate": f"{rate / 1e3:g} kN/m"},
+        }
+        for name, rate in (("spring_1", K1), ("spring_2", K2))
+    ]
+    + [
+        {"name": "load", "kind": "applied_load", "body": "mass", "point": ["0 m", "0 m", "1 m"]}
+        | {"force": ["0 kN", "0 kN", f"{-LOAD / 1e3:g} kN"]}
+    ],
+    "channels": [{"name": "deflection", "kind": "element_deflection", "element": "spring_1", "unit": "mm"}],
+    "parameter_groups": [
+        {"name": "a", "members": [{"element": "spring_1", "law": "stiffness"}]},
+        {"name": "b", "members": [{"element": "spring_2", "law": "stiffness"}]},
+    ],
+}
+
+
+def static_deflection(x: np.ndarray) -> np.ndarray:
+    """δ [mm] (negative: compression) at factors x (rows × (a, b))."""
+    return -LOAD / (K1 * x[:, 0] + K2 * x[:, 1]) * 1e3
+
+
+def quadrature_indices() -> tuple[np.ndarray, np.ndarray]:
+    """S1 and ST of (a, b) from the closed form by Gauss-Legendre quadrature on 0.5 … 1.5 squared."""
+    nodes, weights = np.polynomial.legendre.leggauss(64)
+    nodes, weights = 1.0 + nodes / 2, weights / 2  # on 0.5 … 1.5, weights summing to 1
+    a, b = np.meshgrid(nodes, nodes, indexing="ij")
+    y = static_deflection(np.column_stack([a.ravel(), b.ravel()])).reshape(a.shape)
+    w = np.outer(weights, weights)
+    mean = (w * y).sum()
+    variance = (w * (y - mean) ** 2).sum()
+    given_a, given_b = y @ weights, weights @ y  # E[y | a], E[y | b]
+    first = np.array([weights @ (given_a - mean) ** 2, weights @ (given_b - mean) ** 2]) / variance
+    within_a = (w * (y - given_b[None, :]) ** 2).sum()  # E_b[Var_a(y | b)]
+    within_b = (w * (y - given_a[:, None]) ** 2).sum()
+    return first, np.array([within_a, within_b]) / variance
+
+
+def test_sobol_indices_of_a_static_deflection_against_quadrature_of_its_closed_form():
+    first, total = quadrature_indices()
+    assert (total > first).all() and first.sum() < 1  # δ is not additive in a and b: some interaction
+    spec = settings("sobol", [(0.5, 1.5)] * 2, 8192)
+    x = sample(spec)
+    result = indices(spec, x, static_deflection(x))
+    for k in range(2):
+        for name, exact in (("S1", first[k]), ("ST", total[k])):
+            value, half_width = result[(f"x{k + 1}", name)]
+            assert abs(value - exact) <= half_width, (k, name, value, exact, half_width)
+
+
+@pytest.mark.slow
+def test_the_workflow_gives_the_closed_form_at_every_design_point_and_its_indices(tmp_path):
+    (tmp_path / "two_springs.yaml").write_text(yaml.safe_dump(TWO_SPRINGS, sort_keys=False))
+    study = {
+        "name": "two_springs_sobol",
+        "title": "Static deflection of a mass on two springs: Sobol indices",
+        "kind": "global_sensitivity",
+        "vehicle": "two_springs.yaml",
+        "excitation": {"kind": "static_load", "steps": 1},
+        "verify_accuracy": False,
+        "global_sensitivity": {
+            "method": "sobol",
+            "samples": 16,
+            "seed": 3,
+            "factors": [{"group": "a", "low": 0.5, "high": 1.5}, {"group": "b", "low": 0.5, "high": 1.5}],
+            "outputs": [{"metric": "min"}],
+        },
+    }
+    (tmp_path / "study.yaml").write_text(yaml.safe_dump(study, sort_keys=False))
+    snakemake(tmp_path, *LOCAL)
+    results = tmp_path / "results/two_springs_sobol"
+    plan = make_plan(tmp_path / "study.yaml")
+    x = design_rows(plan, plan.loaded.study.global_sensitivity.factors)
+    metrics = pd.read_csv(results / "metrics.csv").query("metric == 'min'").set_index("case")["value"]
+    simulated = metrics[[sample_name(i) for i in range(len(x))]].to_numpy()
+    assert simulated == pytest.approx(static_deflection(x), rel=1e-6)
+    table = pd.read_csv(results / "global_sensitivity.csv").set_index(["factor", "index"])
+    expected = indices(plan.loaded.study.global_sensitivity, x, static_deflection(x))
+    for (factor, index), (value, half_width) in ((k, v) for k, v in expected.items() if isinstance(k, tuple)):
+        assert table.loc[(factor, index), "value"] == pytest.approx(value, rel=1e-4, abs=1e-6)
+        assert table.loc[(factor, index), "half_width"] == pytest.approx(half_width, rel=1e-2, abs=1e-4)

@@ -33,6 +33,7 @@ BUILT_IN = (
     "sweep",
     "identification",
     "global_sensitivity",
+    "uncertainty",
 )
 
 

@@ -77,3 +77,13 @@ def unit_scale(unit: str, dimension: str) -> float:
 def si_factor(unit: str) -> float:
     """SI value of one ``unit`` of any dimension (e.g. 'kN m/rad' → 1000.0); see unit_scale to check one."""
     return float(_parse(f"1 {unit}").to_base_units().magnitude)
+
+
+def in_unit(text: str, unit: str) -> float:
+    """The value of the quantity `text` ('40 mm') in `unit` ('m' → 0.04); a UnitError if their dimensions
+    differ."""
+    quantity = _parse(str(text).strip())
+    try:
+        return float(quantity.to(unit).magnitude)
+    except pint.DimensionalityError:
+        raise UnitError(f"{text!r} is not in a unit of the same kind as {unit!r}") from None

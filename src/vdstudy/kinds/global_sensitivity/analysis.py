@@ -19,7 +19,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vdstudy.kinds.global_sensitivity import KEY, block_size, design_rows, sample_name, step_name
+from vdstudy.factors import KEY, design_rows, output_matrix, sample_name
+from vdstudy.kinds.global_sensitivity import block_size, step_name
 from vdstudy.kinds.global_sensitivity.design import problem
 from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
@@ -84,30 +85,13 @@ def indices(settings, x: np.ndarray, y: np.ndarray, blocks: int | None = None) -
     return out
 
 
-def output_matrix(plan: StudyPlan, metrics: pd.DataFrame) -> tuple[pd.DataFrame, np.ndarray]:
-    """(the selected outputs: metric, channel, window, unit in the nominal case's order, their values: outputs ×
-    design rows with NaN for a case that did not complete). The nominal case's rows list the outputs; without
-    it, the first complete sample's."""
+def outputs_of(plan: StudyPlan, metrics: pd.DataFrame) -> tuple[pd.DataFrame, np.ndarray, np.ndarray]:
+    """(the selected outputs, their values: outputs × design rows with NaN for a case that did not complete, the
+    design: rows × factors)."""
     settings = plan.loaded.study.global_sensitivity
-    present = list(dict.fromkeys(metrics["case"]))
-    if not present:
-        return pd.DataFrame(columns=[*KEY, "unit"]), np.empty((0, 0))
-    first = "baseline" if "baseline" in present else present[0]
-    outputs = metrics[metrics["case"] == first][[*KEY, "unit"]]
-    if settings.outputs:
-        chosen = np.zeros(len(outputs), dtype=bool)
-        for o in settings.outputs:
-            chosen |= (
-                (outputs["metric"] == o.metric).to_numpy()
-                & (outputs["channel"].isin(o.channels) if o.channels else True)
-                & (outputs["window"].isin(o.windows) if o.windows else True)
-            )
-        outputs = outputs[chosen]
-    outputs = outputs.reset_index(drop=True)
-    values = metrics.pivot_table(index=KEY, columns="case", values="value", sort=False)
-    rows = [sample_name(i) for i in range(len(design_rows(plan)))]
-    matrix = values.reindex(index=pd.MultiIndex.from_frame(outputs[KEY]), columns=rows).to_numpy(dtype=float)
-    return outputs, matrix
+    x = design_rows(plan, settings.factors)
+    outputs, matrix = output_matrix(metrics, settings.outputs, [sample_name(i) for i in range(len(x))])
+    return outputs, matrix, x
 
 
 def index_rows(settings, outputs: pd.DataFrame, x: np.ndarray, matrix: np.ndarray, blocks=None) -> list[dict]:
@@ -135,16 +119,15 @@ def index_rows(settings, outputs: pd.DataFrame, x: np.ndarray, matrix: np.ndarra
 def indices_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     """global_sensitivity.csv: the indices of every output on the whole design."""
     settings = plan.loaded.study.global_sensitivity
-    outputs, matrix = output_matrix(plan, read_metrics(results))
-    return pd.DataFrame(index_rows(settings, outputs, design_rows(plan), matrix), columns=COLUMNS)
+    outputs, matrix, x = outputs_of(plan, read_metrics(results))
+    return pd.DataFrame(index_rows(settings, outputs, x, matrix), columns=COLUMNS)
 
 
 def convergence_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     """convergence.csv: the indices on the first 2, 4, 8, … blocks of the design and on all of them (Sobol: the
     designs of those base samples), column `blocks` (the prefix taken)."""
     settings = plan.loaded.study.global_sensitivity
-    outputs, matrix = output_matrix(plan, read_metrics(results))
-    x = design_rows(plan)
+    outputs, matrix, x = outputs_of(plan, read_metrics(results))
     total = x.shape[0] // block_size(settings)
     prefixes = [n for n in 2 ** np.arange(1, 31) if n < total] + [total]
     frames = [
@@ -159,7 +142,7 @@ def one_at_a_time_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     of Polach & Hajžman 2008); empty where y0 = 0 or a case did not complete."""
     settings = plan.loaded.study.global_sensitivity
     metrics = read_metrics(results)
-    outputs, _ = output_matrix(plan, metrics)
+    outputs, _, _ = outputs_of(plan, metrics)
     values = metrics.set_index(["case", *KEY])["value"]
     step = settings.relative_step
     rows = []

@@ -8,7 +8,8 @@ import pandas as pd
 from markupsafe import Markup
 from matplotlib.figure import Figure
 
-from vdstudy.kinds.global_sensitivity import KEY, SAMPLE_PREFIX, block_size
+from vdstudy.factors import KEY, SAMPLE_PREFIX
+from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
 from vdstudy.report.tables import window_label

@@ -6,57 +6,8 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from vdstudy.scaling import SIDE_SEPARATOR
+from vdstudy.factors import Factor, Output
 from vdstudy.schema.quantities import Strict
-
-METHODS = ("morris", "sobol")
-
-
-class Factor(Strict):
-    """One input of the global analysis: a parameter group's scale factor (of its whole laws or one `part`), or
-    its common linear rate in a unit (`unit`, e.g. 'kN s/m': the values are then rates, not factors).
-
-    uniform: `low` … `high`; normal: `mean`, `std`; truncated_normal: `mean`, `std` cut to `low` … `high`.
-    """
-
-    group: str = Field(description="a parameter group of the vehicle file")
-    part: Literal["whole", "rebound", "compression"] = "whole"
-    distribution: Literal["uniform", "normal", "truncated_normal"] = "uniform"
-    low: float | None = None
-    high: float | None = None
-    mean: float | None = None
-    std: float | None = Field(default=None, gt=0)
-    unit: str | None = Field(default=None, description="the values are the group's linear rate in this unit")
-
-    @model_validator(mode="after")
-    def _fields_of_the_distribution(self):
-        needs = {
-            "uniform": ("low", "high"),
-            "normal": ("mean", "std"),
-            "truncated_normal": ("low", "high", "mean", "std"),
-        }[self.distribution]
-        given = {name for name in ("low", "high", "mean", "std") if getattr(self, name) is not None}
-        if given != set(needs):
-            raise ValueError(f"a {self.distribution} factor gives {', '.join(needs)} (got {', '.join(sorted(given))})")
-        if self.low is not None and not self.low < self.high:
-            raise ValueError(f"low must be below high (got {self.low:g} … {self.high:g})")
-        if self.distribution == "truncated_normal" and not self.low <= self.mean <= self.high:
-            raise ValueError("the mean of a truncated normal factor must lie within low … high")
-        return self
-
-    @property
-    def label(self) -> str:
-        """The factor's name in tables and as a case scale: 'Sha_front', or 'Sha_rear@rebound' for one side."""
-        return self.group if self.part == "whole" else f"{self.group}{SIDE_SEPARATOR}{self.part}"
-
-
-class Output(Strict):
-    """Rows of the study's metrics table whose indices are computed: a metric ('min', 'max' or one of the
-    study's `metrics:`), optionally on some channels and windows only."""
-
-    metric: str
-    channels: tuple[str, ...] = ()
-    windows: tuple[str, ...] = ()
 
 
 class GlobalSensitivity(Strict):
