@@ -160,6 +160,16 @@ def test_a_morris_study_with_failed_cases_through_the_workflow(tmp_path):
         expected = hand_mu_star(design, y, ranges)
         got = rows.set_index("factor")["value"][[f.label for f in settings.factors]].to_numpy()
         assert got == pytest.approx(expected, rel=1e-5), (metric, channel, window)
+    # relative μ* = μ* · x0 / (R · |y0|), x0 = 1 for a factor; none where |y0| < near_zero (1 mm)
+    nominal = metrics[metrics["case"] == "baseline"].set_index(KEY)["value"]
+    mu_star = table[table["index"] == "mu_star"].set_index([*KEY, "factor"])["value"]
+    relative = table[table["index"] == "mu_star_relative"].set_index([*KEY, "factor"])["value"]
+    assert len(relative) == len(mu_star)
+    for (*key, factor), value in relative.items():
+        y0 = nominal[tuple(key)]
+        span = ranges[[f.label for f in settings.factors].index(factor)]
+        expected = mu_star[(*key, factor)] / (span * abs(y0)) if abs(y0) >= 1.0 else np.nan
+        assert value == pytest.approx(expected, rel=1e-4, nan_ok=True), (key, factor)
     report = (results / "report.html").read_text()
     assert f"{len(failed)} of {len(names)} cases of the design did not complete" in report
     assert "Global ranking beside the one-at-a-time ranking" in report

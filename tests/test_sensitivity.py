@@ -11,9 +11,9 @@ from tests.conftest import one_dof
 from vdstudy.analysis.extremes import case_extremes
 from vdstudy.kinds.sensitivity.analysis import check_findings, main_step, ranking, sensitivities
 from vdstudy.kinds.sensitivity.report import metrics_table_html
-from vdstudy.kinds.sensitivity.settings import Finding
 from vdstudy.metrics.table import case_metrics
 from vdstudy.plan import make_plan
+from vdstudy.schema.findings import Finding
 from vdstudy.simulate import run_case
 
 MASS, STIFFNESS, DAMPING, OFFSET = 100.0, 40e3, 800.0, 0.02  # kg, N/m, N s/m, m: ζ = 0.2

@@ -87,3 +87,11 @@ def in_unit(text: str, unit: str) -> float:
         return float(quantity.to(unit).magnitude)
     except pint.DimensionalityError:
         raise UnitError(f"{text!r} is not in a unit of the same kind as {unit!r}") from None
+
+
+def near_zero_in(unit: str, near_zero: float) -> float:
+    """The near-zero threshold `near_zero` [m] in `unit`; 0 for a unit that is not a length."""
+    try:
+        return near_zero / unit_scale(unit, "length")
+    except UnitError:
+        return 0.0

@@ -22,6 +22,8 @@ from vdstudy.factors import (
 )
 from vdstudy.kinds.global_sensitivity.settings import GlobalSensitivity
 from vdstudy.registry import StudyKind
+from vdstudy.schema.checks import check_monitored
+from vdstudy.schema.errors import InputError
 
 BLOCK = "global_sensitivity"
 
@@ -60,6 +62,14 @@ def check(path: Path, loaded):
     check_factors(path, loaded, settings.factors, BLOCK)
     check_design_positive(path, settings.factors, sample(settings), loaded.vehicle, BLOCK)
     check_outputs(path, loaded, settings.outputs, f"{BLOCK}.outputs")
+    labels = [f.label for f in settings.factors]
+    for k, finding in enumerate(settings.findings):
+        for side in ("larger", "smaller"):
+            key = f"{BLOCK}.findings[{k}].{side}"
+            for i, name in enumerate(getattr(finding, side).parameters):
+                if name not in labels:
+                    raise InputError(f"{path}: {key}.parameters[{i}]: {name!r} is not a factor of this study {labels}")
+            check_monitored(path, loaded, getattr(finding, side).channels, f"{key}.channels", listed=True)
     return loaded
 
 

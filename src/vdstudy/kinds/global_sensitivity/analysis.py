@@ -19,11 +19,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vdstudy.factors import KEY, design_rows, output_matrix, sample_name
+from vdstudy.factors import KEY, design_rows, nominal_value, output_matrix, sample_name
 from vdstudy.kinds.global_sensitivity import block_size, step_name
 from vdstudy.kinds.global_sensitivity.design import problem
 from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
+from vdstudy.units import near_zero_in
 
 MINIMUM_BLOCKS = 2
 COLUMNS = [*KEY, "unit", "factor", "index", "value", "half_width", "blocks_used", "blocks_left_out", "note"]
@@ -117,10 +118,39 @@ def index_rows(settings, outputs: pd.DataFrame, x: np.ndarray, matrix: np.ndarra
 
 
 def indices_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
-    """global_sensitivity.csv: the indices of every output on the whole design."""
+    """global_sensitivity.csv: the indices of every output on the whole design; Morris' with relative μ*."""
     settings = plan.loaded.study.global_sensitivity
-    outputs, matrix, x = outputs_of(plan, read_metrics(results))
-    return pd.DataFrame(index_rows(settings, outputs, x, matrix), columns=COLUMNS)
+    metrics = read_metrics(results)
+    outputs, matrix, x = outputs_of(plan, metrics)
+    table = pd.DataFrame(index_rows(settings, outputs, x, matrix), columns=COLUMNS)
+    if settings.method == "morris":
+        relative = relative_mu_star(plan, table, outputs, nominal_outputs(metrics, outputs))
+        table = pd.concat([table, relative], ignore_index=True)
+    return table
+
+
+def nominal_outputs(metrics: pd.DataFrame, outputs: pd.DataFrame) -> np.ndarray:
+    """Each output's value at the nominal point (case 'baseline'; NaN if it did not complete)."""
+    values = metrics[metrics["case"] == "baseline"].set_index(KEY)["value"]
+    return values.reindex(pd.MultiIndex.from_frame(outputs[KEY])).to_numpy(dtype=float)
+
+
+def relative_mu_star(plan: StudyPlan, table: pd.DataFrame, outputs: pd.DataFrame, y0: np.ndarray) -> pd.DataFrame:
+    """Rows of index 'mu_star_relative': μ* · x0 / (R · |y0|), empty where |y0| is below `near_zero` (a length)
+    or zero, or where the nominal case did not complete."""
+    settings = plan.loaded.study.global_sensitivity
+    nominal = {f.label: nominal_value(f, plan.loaded.vehicle) for f in settings.factors}
+    ranges = {f.label: f.high - f.low for f in settings.factors}
+    rows = table[table["index"] == "mu_star"].copy()
+    y = pd.Series(y0, index=pd.MultiIndex.from_frame(outputs[KEY]), dtype=float)
+    base = y.reindex(pd.MultiIndex.from_frame(rows[KEY])).to_numpy(dtype=float)
+    threshold = rows["unit"].map(lambda unit: near_zero_in(unit, settings.near_zero)).to_numpy(dtype=float)
+    divided = (np.abs(base) >= threshold) & (base != 0)
+    scale = rows["factor"].map(nominal).to_numpy() / rows["factor"].map(ranges).to_numpy()
+    rows["value"] = np.where(divided, rows["value"] * scale / np.abs(np.where(divided, base, 1.0)), np.nan)
+    rows["half_width"] = np.where(divided, rows["half_width"] * scale / np.abs(np.where(divided, base, 1.0)), np.nan)
+    rows["index"] = "mu_star_relative"
+    return rows
 
 
 def convergence_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
@@ -139,7 +169,8 @@ def convergence_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
 
 def one_at_a_time_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     """one_at_a_time.csv: S = (y(1 + r) − y0) / (r · y0) at the nominal point for every factor and output (eq. 5
-    of Polach & Hajžman 2008); empty where y0 = 0 or a case did not complete."""
+    of Polach & Hajžman 2008); empty where |y0| is below `near_zero` (a length) or zero, or a case did not
+    complete."""
     settings = plan.loaded.study.global_sensitivity
     metrics = read_metrics(results)
     outputs, _, _ = outputs_of(plan, metrics)
@@ -149,8 +180,9 @@ def one_at_a_time_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     for _, output in outputs.iterrows():
         key = tuple(output[KEY])
         y0 = values.get(("baseline", *key), np.nan)
+        divided = abs(y0) >= near_zero_in(output["unit"], settings.near_zero) and y0 != 0
         for factor in settings.factors:
             y = values.get((step_name(factor, step), *key), np.nan)
-            s = (y - y0) / (step * y0) if y0 != 0 else np.nan
+            s = (y - y0) / (step * y0) if divided else np.nan
             rows.append({**output.to_dict(), "factor": factor.label, "relative_step": step, "relative_sensitivity": s})
     return pd.DataFrame(rows, columns=[*KEY, "unit", "factor", "relative_step", "relative_sensitivity"])

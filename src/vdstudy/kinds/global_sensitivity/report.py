@@ -8,17 +8,24 @@ import pandas as pd
 from markupsafe import Markup
 from matplotlib.figure import Figure
 
-from vdstudy.factors import KEY, SAMPLE_PREFIX
+from vdstudy.analysis.findings import verdict
+from vdstudy.factors import EXTREMES, KEY, SAMPLE_PREFIX
 from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
 from vdstudy.report.tables import window_label
 
 MAIN_INDEX = {"morris": "mu_star", "sobol": "ST"}
-TABLED = {"morris": ("mu_star", "sigma"), "sobol": ("ST", "S1")}  # the report's tables, main index first
-SYMBOL = {"mu_star": "μ*", "sigma": "σ", "S1": "S1", "ST": "ST"}
+RANKED_BY = {"morris": "mu_star_relative", "sobol": "ST"}  # the global measure beside |S|
+TABLED = {
+    "morris": ("mu_star", "mu_star_relative", "sigma"),
+    "sobol": ("ST", "S1"),
+}  # the report's tables, main index first
+SYMBOL = {"mu_star": "μ*", "mu_star_relative": "relative μ*", "sigma": "σ", "S1": "S1", "ST": "ST"}
 INDEX_WORDS = {
     "mu_star": "mean |elementary effect| over the factor's whole range, in the output's unit",
+    "mu_star_relative": "μ* · x0 / (R · |y0|): the global counterpart of |S| (x0 the factor's nominal value, R its "
+    "range, y0 the output at the nominal point; equal to |S| for a model linear in the factor)",
     "sigma": "standard deviation of the elementary effects, in the output's unit: non-linearity and interactions",
     "S1": "first-order Sobol index: the share of the output's variance due to the factor alone",
     "ST": "total Sobol index: the share of the variance due to the factor with all its interactions",
@@ -26,33 +33,69 @@ INDEX_WORDS = {
 RANK_MOVE = 2  # a factor whose global rank and one-at-a-time rank differ by this many places is named
 
 
-def ranking(table: pd.DataFrame, index: str) -> pd.Series:
-    """Factors by their mean `index` over the outputs, each output's values divided by its largest (so outputs in
-    different units weigh alike), largest first. Rows of global_sensitivity.csv (or one_at_a_time.csv with index
-    'relative_sensitivity', by |S|)."""
+def measure(table: pd.DataFrame, index: str) -> pd.DataFrame:
+    """Rows (KEY, factor, value) of one sensitivity measure: an index of global_sensitivity.csv, or |S| of
+    one_at_a_time.csv for index 'relative_sensitivity'; rows without a value left out."""
     if index == "relative_sensitivity":
         rows = table.assign(value=table["relative_sensitivity"].abs())
     else:
         rows = table[table["index"] == index]
-    largest = rows.groupby(KEY, dropna=False)["value"].transform("max")
-    normalised = rows.assign(value=rows["value"] / largest.where(largest > 0))
-    return normalised.groupby("factor", sort=False)["value"].mean().sort_values(ascending=False)
+    return rows.dropna(subset=["value"])
 
 
-def output_label(row, labels) -> str:
-    """An output as the tables show it: 'min suspension, 1st obst. [mm]'."""
+def ranking(table: pd.DataFrame, index: str) -> pd.Series:
+    """Factors by their mean measure over the outputs, largest first (see `measure`)."""
+    return measure(table, index).groupby("factor", sort=False)["value"].mean().sort_values(ascending=False)
+
+
+def mean_over(rows: pd.DataFrame, selection) -> float:
+    """Mean measure over a finding's selection: its parameters, channels (default all), extremes (default both)."""
+    chosen = rows[rows["factor"].isin(selection.parameters) & rows["metric"].isin(selection.extremes or EXTREMES)]
+    if selection.channels:
+        chosen = chosen[chosen["channel"].isin(selection.channels)]
+    return float(chosen["value"].mean())
+
+
+def checked_findings(findings, table: pd.DataFrame, one_at_a_time: pd.DataFrame, index: str) -> list[dict]:
+    """Each finding checked on the global measure and on |S| at the nominal point."""
+    global_rows, local_rows = measure(table, index), measure(one_at_a_time, "relative_sensitivity")
+    out = []
+    for finding in findings:
+        globally = verdict(finding, mean_over(global_rows, finding.larger), mean_over(global_rows, finding.smaller))
+        locally = verdict(finding, mean_over(local_rows, finding.larger), mean_over(local_rows, finding.smaller))
+        out.append({"claim": finding.claim, "factor": finding.factor, "global": globally, "local": locally})
+    return out
+
+
+def output_label(row, labels, unit: bool = True) -> str:
+    """An output as the tables show it: 'min suspension, 1st obst. [mm]' (without `unit`: no unit)."""
     channel = labels.get(row["channel"], row["channel"])
     window = window_label(row["window"]) if isinstance(row["window"], str) else ""
-    unit = f" [{row['unit']}]" if row["unit"] != "-" else ""
-    return f"{row['metric']} {channel}" + (f", {window}" if window else "") + unit
+    shown = f" [{row['unit']}]" if unit and row["unit"] != "-" else ""
+    return f"{row['metric']} {channel}" + (f", {window}" if window else "") + shown
+
+
+def decimals(values: np.ndarray) -> int:
+    """Decimals that give the table's largest value three significant digits (0 … 4), as a paper's table has
+    one number format per table."""
+    finite = np.abs(values[np.isfinite(values)])
+    if not finite.size or finite.max() == 0:
+        return 3
+    return int(np.clip(2 - np.floor(np.log10(finite.max())), 0, 4))
 
 
 def index_table_html(table: pd.DataFrame, index: str, labels, factors, caption: str) -> str:
-    """Rows: outputs; columns: factors; cells 'value ± half-width' of `index`."""
-    rows = table[table["index"] == index].assign(output=lambda t: t.apply(output_label, axis=1, labels=labels))
+    """Rows: outputs (with their unit where the index has it); columns: factors; cells 'value ± half-width' of
+    `index` in one format (`decimals`), '—' where it has no value."""
+    with_unit = index in ("mu_star", "sigma")
+    rows = table[table["index"] == index]
+    rows = rows.assign(output=rows.apply(output_label, axis=1, labels=labels, unit=with_unit))
+    digits = decimals(rows["value"].to_numpy(dtype=float))
     cells = rows.assign(
         cell=[
-            f"{v:.3g}" + (f" ± {h:.2g}" if np.isfinite(h) else "")
+            "—"
+            if not np.isfinite(v)
+            else f"{v:.{digits}f}" + (f"<br><small>± {h:.{digits}f}</small>" if np.isfinite(h) else "")
             for v, h in zip(rows["value"], rows["half_width"], strict=True)
         ]
     )
@@ -164,7 +207,10 @@ def global_sections(plan: StudyPlan, results: Results) -> dict:
             convergence_figure(convergence.dropna(subset=["index"]), index, block_size(settings))
         ),
     }
-    sections["ranking"] = rankings(computed, one_at_a_time, index)
+    ranked_by = RANKED_BY[settings.method]
+    sections["ranked_by"] = SYMBOL[ranked_by]
+    sections["ranking"] = rankings(computed, one_at_a_time, ranked_by)
+    sections["findings"] = checked_findings(settings.findings, computed, one_at_a_time, ranked_by)
     return sections
 
 

@@ -7,7 +7,8 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from vdstudy.factors import Factor, Output
-from vdstudy.schema.quantities import Strict
+from vdstudy.schema.findings import Finding
+from vdstudy.schema.quantities import Length, Strict
 
 
 class GlobalSensitivity(Strict):
@@ -17,7 +18,9 @@ class GlobalSensitivity(Strict):
     sobol: Saltelli's design on `samples` base points (a power of two), len(factors) + 2 cases each
     (2 len(factors) + 2 with `second_order`). Confidence intervals by `bootstrap` resamples at `confidence`.
     The nominal point and a one-at-a-time step of every factor (`relative_step`, eq. 5 of Polach & Hajžman 2008)
-    are run beside, for the comparison of the rankings.
+    are run beside, for the comparison of the rankings and `findings`. Morris' relative μ* = μ* · x0 / (R · |y0|)
+    (x0 the factor's nominal value, R its range, y0 the output at the nominal point) is the global counterpart of
+    |S|: both are |dy/dx| · x0 / |y0| for a model linear in the factor.
     """
 
     method: Literal["morris", "sobol"]
@@ -30,6 +33,11 @@ class GlobalSensitivity(Strict):
     confidence: float = Field(default=0.95, gt=0, lt=1)
     relative_step: float = Field(default=0.1, gt=0, lt=1, description="the one-at-a-time comparison's step")
     outputs: tuple[Output, ...] = Field(default=(), description="default: every row of metrics.csv")
+    near_zero: Length = Field(
+        default=0.001,
+        description="outputs whose nominal |y| is below this are not divided (relative μ*, |S|; lengths only)",
+    )
+    findings: tuple[Finding, ...] = Field(default=(), description="claims checked globally and one at a time")
 
     @model_validator(mode="after")
     def _sample(self):

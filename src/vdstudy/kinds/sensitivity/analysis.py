@@ -19,7 +19,7 @@ from vdstudy.analysis.findings import verdict
 from vdstudy.kinds.sensitivity import perturbation_name
 from vdstudy.metrics.table import read_metrics
 from vdstudy.plan import StudyPlan
-from vdstudy.units import UnitError, unit_scale
+from vdstudy.units import near_zero_in
 
 COLUMNS = [
     "parameter",
@@ -42,14 +42,6 @@ EXTREMES = ("min", "max")  # the metrics of the paper's figures: compression and
 def sensitivity_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     """sensitivity.csv from the study's metrics.csv."""
     return sensitivities(plan, read_metrics(results))
-
-
-def near_zero_in(unit: str, near_zero: float) -> float:
-    """The near-zero threshold `near_zero` [m] in `unit`; 0 for a unit that is not a length."""
-    try:
-        return near_zero / unit_scale(unit, "length")
-    except UnitError:
-        return 0.0
 
 
 def sensitivities(plan: StudyPlan, metrics: pd.DataFrame) -> pd.DataFrame:

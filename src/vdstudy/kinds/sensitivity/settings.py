@@ -6,25 +6,9 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from vdstudy.schema.findings import Finding
 from vdstudy.schema.quantities import Length, Strict
 from vdstudy.schema.study import ChannelGroup
-
-
-class Selection(Strict):
-    """Some relative sensitivities: of these parameters, on these channels (default all), these extremes."""
-
-    parameters: tuple[str, ...] = Field(min_length=1)
-    channels: tuple[str, ...] = ()
-    extremes: tuple[Literal["min", "max"], ...] = ()
-
-
-class Finding(Strict):
-    """A claim to check: mean |S| over `larger` exceeds `factor` × mean |S| over `smaller`."""
-
-    claim: str
-    larger: Selection
-    smaller: Selection
-    factor: float = Field(default=1.0, gt=0)
 
 
 class StepStudy(Strict):

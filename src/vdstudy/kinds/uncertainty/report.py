@@ -36,7 +36,7 @@ def statistics_table_html(table: pd.DataFrame, labels, settings) -> str:
     cells = table.assign(
         output=table.apply(output_label, axis=1, labels=labels),
         cell=[
-            f"{v:.4g} [{lo:.4g}, {hi:.4g}]"
+            f"{v:.4g}<br><small>[{lo:.4g}, {hi:.4g}]</small>"
             for v, lo, hi in zip(table["value"], table["low"], table["high"], strict=True)
         ],
     )
@@ -45,7 +45,7 @@ def statistics_table_html(table: pd.DataFrame, labels, settings) -> str:
         f"Statistics of every output over the complete cases, with {100 * settings.confidence:.0f} % bootstrap "
         "intervals [low, high]; p: percentiles"
     )
-    return pivot.reindex(columns=names).style.set_caption(caption).set_table_attributes('class="data"').to_html()
+    return pivot.reindex(columns=names).style.set_caption(caption).set_table_attributes('class="data global"').to_html()
 
 
 def ecdf_figure(outputs: pd.DataFrame, matrix: np.ndarray, labels, limits) -> Figure:
