@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+# the tests' own design cache (vdstudy.factors.cached_design), inherited by the workflows they run
+os.environ.setdefault("VDSTUDY_CACHE", tempfile.mkdtemp(prefix="vdstudy-cache-"))
 
 
 @pytest.fixture

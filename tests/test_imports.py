@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -56,8 +57,22 @@ def heavy_modules_among(code: str, heavy: tuple[str, ...]) -> list[str]:
     ],
 )
 def test_light_jobs_load_no_drake_and_no_solvers(code):
+    # a sampled study's design is computed once (SALib, scipy.stats) and read from the design cache afterwards
+    warm = "import glob\nfrom vdstudy.plan import make_plan\nfor f in sorted(glob.glob('studies/*.yaml')): make_plan(f)"
+    subprocess.run([sys.executable, "-c", warm], cwd=ROOT, check=True, capture_output=True, timeout=300)
     heavy = heavy_modules(code)
     assert heavy == [], heavy[:10]
+
+
+def test_a_sampled_design_is_computed_once_and_read_from_the_cache(tmp_path, monkeypatch):
+    from vdstudy.factors import cached_design
+
+    monkeypatch.setenv("VDSTUDY_CACHE", str(tmp_path))
+    calls = []
+    what = {"kind": "test", "seed": 1}
+    first = cached_design(what, lambda: calls.append(1) or np.arange(6.0).reshape(3, 2))
+    again = cached_design(what, lambda: calls.append(1) or np.zeros((3, 2)))
+    assert calls == [1] and (again == first).all() and len(list(tmp_path.glob("designs/*.npy"))) == 1
 
 
 def test_the_index_job_loads_neither_units_nor_arrays_nor_the_kinds():

@@ -8,7 +8,11 @@ does; a factor with a `unit` is the group's common linear rate in that unit inst
 
 from __future__ import annotations
 
+import hashlib
+import json
+import os
 from dataclasses import replace
+from importlib.metadata import version
 from pathlib import Path
 from typing import Literal
 
@@ -73,6 +77,37 @@ class Output(Strict):
     metric: str
     channels: tuple[str, ...] = ()
     windows: tuple[str, ...] = ()
+
+
+def design_cache() -> Path:
+    """The folder of cached designs: $VDSTUDY_CACHE/designs, else $XDG_CACHE_HOME/vdstudy/designs (default
+    ~/.cache)."""
+    base = (
+        os.environ.get("VDSTUDY_CACHE") or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "vdstudy"
+    )
+    return Path(base) / "designs"
+
+
+def cached_design(what: dict, compute) -> np.ndarray:
+    """The design (rows × factors) described by `what` (the kind and every setting the sampler reads): read from
+    the design cache, else `compute()`d and stored there. Planning a study then imports no sampler once its
+    design is cached (SALib's samplers and scipy.stats cost 2-3 s of imports in every process that plans it).
+    The key is the SHA-256 of `what` and the versions of SALib, scipy and numpy."""
+    from vdstudy.files import atomic_write
+
+    versions = {name: version(name) for name in ("SALib", "scipy", "numpy")}
+    key = hashlib.sha256(json.dumps([what, versions], sort_keys=True).encode()).hexdigest()
+    path = design_cache() / f"{key}.npy"
+    if path.is_file():
+        return np.load(path)
+    values = np.asarray(compute(), dtype=float)
+
+    def write(temporary: Path) -> None:
+        with open(temporary, "wb") as file:
+            np.save(file, values)
+
+    atomic_write(path, write)
+    return values
 
 
 def sample_name(row: int) -> str:

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from vdstudy.factors import cached_design
+
 SALIB_DISTRIBUTION = {"uniform": "unif", "normal": "norm", "truncated_normal": "truncnorm"}
 
 
@@ -33,7 +35,15 @@ def problem(settings) -> dict:
 
 
 def sample(settings) -> np.ndarray:
-    """The design: rows × factors, in the factors' own values, in the sampler's order."""
+    """The design: rows × factors, in the factors' own values, in the sampler's order (from the design cache,
+    vdstudy.factors.cached_design, once computed)."""
+    fields = {"method", "factors", "samples", "levels", "second_order", "seed"}
+    what = {"kind": "global_sensitivity", **settings.model_dump(mode="json", include=fields)}
+    return cached_design(what, lambda: salib_sample(settings))
+
+
+def salib_sample(settings) -> np.ndarray:
+    """The design from SALib's sampler of the study's method."""
     if settings.method == "sobol":
         from SALib.sample import sobol
 

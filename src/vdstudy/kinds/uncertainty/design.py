@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from vdstudy.factors import cached_design
+
 
 def uniform_draws(settings) -> np.ndarray:
     """samples × factors draws on [0, 1)."""
@@ -19,7 +21,17 @@ def uniform_draws(settings) -> np.ndarray:
 
 
 def sample(settings) -> np.ndarray:
-    """samples × factors values: each column the quantiles of its factor's distribution at the draws."""
+    """samples × factors values: each column the quantiles of its factor's distribution at the draws (from the
+    design cache, vdstudy.factors.cached_design, once computed)."""
+    what = {
+        "kind": "uncertainty",
+        **settings.model_dump(mode="json", include={"sampling", "factors", "samples", "seed"}),
+    }
+    return cached_design(what, lambda: quantiles(settings))
+
+
+def quantiles(settings) -> np.ndarray:
+    """The draws mapped through the factors' quantile functions."""
     from scipy import stats
 
     u = np.clip(uniform_draws(settings), 2.0**-53, 1 - 2.0**-53)  # a draw of exactly 0 has no normal quantile
