@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from tests.workflow import LOCAL, ROOT, snakemake
+from tests.workflow import LOCAL, ROOT, fixture_text, snakemake
 from vdstudy.factors import KEY, design_rows, sample_name
 from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.kinds.global_sensitivity.analysis import indices
@@ -113,14 +113,6 @@ TOO_SOFT = (
 )
 
 
-def study_text(*replacements: tuple[str, str]) -> str:
-    text = GS_FIXTURE.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/")
-    for old, new in replacements:
-        assert old in text, old
-        text = text.replace(old, new)
-    return text
-
-
 def hand_mu_star(design: np.ndarray, y: np.ndarray, ranges: np.ndarray) -> np.ndarray:
     """μ* by the definition, over the trajectories (rows of len(factors) + 1) with every case complete: each step
     changes one factor by Δx, its elementary effect is Δy / (Δx / range)."""
@@ -139,7 +131,7 @@ def hand_mu_star(design: np.ndarray, y: np.ndarray, ranges: np.ndarray) -> np.nd
 
 @pytest.mark.slow
 def test_a_morris_study_with_failed_cases_through_the_workflow(tmp_path):
-    (tmp_path / "study.yaml").write_text(study_text(TOO_SOFT))
+    (tmp_path / "study.yaml").write_text(fixture_text(GS_FIXTURE, TOO_SOFT))
     snakemake(tmp_path, *LOCAL)
     results = tmp_path / "results/quarter_car_morris"
     plan = make_plan(tmp_path / "study.yaml")
@@ -177,7 +169,7 @@ def test_a_morris_study_with_failed_cases_through_the_workflow(tmp_path):
 
 def bad_study(tmp_path, *replacements) -> Path:
     path = tmp_path / "study.yaml"
-    path.write_text(study_text(*replacements))
+    path.write_text(fixture_text(GS_FIXTURE, *replacements))
     return path
 
 

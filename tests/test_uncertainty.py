@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from tests.workflow import LOCAL, ROOT, snakemake
+from tests.workflow import LOCAL, ROOT, fixture_text, snakemake
 from vdstudy.factors import design_rows, sample_name
 from vdstudy.kinds.uncertainty.analysis import clopper_pearson, statistics
 from vdstudy.kinds.uncertainty.design import sample
@@ -68,14 +68,6 @@ def test_clopper_pearson_against_its_closed_forms():
     assert low == pytest.approx(1 - high) and low == pytest.approx(0.187086, abs=1e-6)
 
 
-def study_text(*replacements: tuple[str, str]) -> str:
-    text = FIXTURE.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/")
-    for old, new in replacements:
-        assert old in text, old
-        text = text.replace(old, new)
-    return text
-
-
 # down to 5 % of its stiffness the suspension cannot carry the body (the statics fail, see test_numerical_failure)
 TOO_SOFT = (
     "{group: suspension_stiffness, distribution: truncated_normal, mean: 1.0, std: 0.1, low: 0.8, high: 1.2}",
@@ -85,7 +77,7 @@ TOO_SOFT = (
 
 @pytest.mark.slow
 def test_an_uncertainty_study_with_failed_cases_through_the_workflow(tmp_path):
-    (tmp_path / "study.yaml").write_text(study_text(TOO_SOFT))
+    (tmp_path / "study.yaml").write_text(fixture_text(FIXTURE, TOO_SOFT))
     snakemake(tmp_path, *LOCAL)
     results = tmp_path / "results/quarter_car_uncertainty"
     plan = make_plan(tmp_path / "study.yaml")
@@ -134,7 +126,7 @@ def test_an_uncertainty_study_with_failed_cases_through_the_workflow(tmp_path):
 )
 def test_bad_input_names_the_file_and_the_key(tmp_path, replacement, fragments):
     path = tmp_path / "study.yaml"
-    path.write_text(study_text(replacement))
+    path.write_text(fixture_text(FIXTURE, replacement))
     with pytest.raises(InputError) as caught:
         make_plan(path)
     message = str(caught.value)

@@ -14,12 +14,19 @@ CSV_RESULTS = ("extremes.csv", "sensitivity.csv")
 LOCAL = ["--profile", str(ROOT / "profiles/local"), "--cores", "2"]
 
 
-def study_folder(folder: Path, *replacements: tuple[str, str]) -> Path:
-    """`folder` with its own copy of the study, study.yaml, with texts replaced (old, new); returns `folder`."""
-    text = FIXTURE.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/")
+def fixture_text(fixture: Path, *replacements: tuple[str, str]) -> str:
+    """The text of a study of tests/fixtures naming the vehicles by absolute path, with texts replaced (old,
+    new), each of which must be there."""
+    text = fixture.read_text().replace("../../vehicles/", f"{ROOT}/vehicles/")
     for old, new in replacements:
         assert old in text, old
         text = text.replace(old, new)
+    return text
+
+
+def study_folder(folder: Path, *replacements: tuple[str, str]) -> Path:
+    """`folder` with its own copy of the study, study.yaml, with texts replaced (old, new); returns `folder`."""
+    text = fixture_text(FIXTURE, *replacements)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "study.yaml").write_text(text)
     return folder

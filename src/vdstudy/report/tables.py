@@ -32,6 +32,15 @@ def window_label(window: str | int) -> str:
     return obstacle_label(key) if isinstance(key, int) else key.replace("_", " ")
 
 
+def output_label(row, labels, unit: bool = True) -> str:
+    """A row of metrics.csv (metric, channel, window, unit) as a table shows it: 'min right front, 1st obst.
+    [mm]'; `labels` maps channels to their labels; without `unit`, or a ratio ('-'): no unit."""
+    channel = labels.get(row["channel"], row["channel"])
+    window = window_label(row["window"]) if isinstance(row["window"], str) else ""
+    shown = f" [{row['unit']}]" if unit and row["unit"] not in ("-", "") else ""
+    return f"{row['metric']} {channel}" + (f", {window}" if window else "") + shown
+
+
 def paper_layout(extremes: pd.DataFrame, case: str, channels: Sequence[str]) -> pd.DataFrame:
     """One case's extremes (channel units) as the paper lays them out.
 

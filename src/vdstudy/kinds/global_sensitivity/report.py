@@ -13,7 +13,7 @@ from vdstudy.factors import EXTREMES, KEY, SAMPLE_PREFIX
 from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
-from vdstudy.report.tables import window_label
+from vdstudy.report.tables import output_label
 
 MAIN_INDEX = {"morris": "mu_star", "sobol": "ST"}
 RANKED_BY = {"morris": "mu_star_relative", "sobol": "ST"}  # the global measure beside |S|
@@ -65,14 +65,6 @@ def checked_findings(findings, table: pd.DataFrame, one_at_a_time: pd.DataFrame,
         locally = verdict(finding, mean_over(local_rows, finding.larger), mean_over(local_rows, finding.smaller))
         out.append({"claim": finding.claim, "factor": finding.factor, "global": globally, "local": locally})
     return out
-
-
-def output_label(row, labels, unit: bool = True) -> str:
-    """An output as the tables show it: 'min suspension, 1st obst. [mm]' (without `unit`: no unit)."""
-    channel = labels.get(row["channel"], row["channel"])
-    window = window_label(row["window"]) if isinstance(row["window"], str) else ""
-    shown = f" [{row['unit']}]" if unit and row["unit"] != "-" else ""
-    return f"{row['metric']} {channel}" + (f", {window}" if window else "") + shown
 
 
 def decimals(values: np.ndarray) -> int:

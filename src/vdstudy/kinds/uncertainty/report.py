@@ -11,7 +11,7 @@ from matplotlib.figure import Figure
 from vdstudy.factors import SAMPLE_PREFIX, output_matrix, sample_name
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
-from vdstudy.report.tables import window_label
+from vdstudy.report.tables import output_label
 from vdstudy.units import in_unit
 
 ECDF_PANELS = 12  # the figure shows the limits' outputs first, then the others, up to this many panels
@@ -20,14 +20,6 @@ SAMPLING_WORDS = {
     "latin_hypercube": "a Latin hypercube",
     "sobol": "a scrambled Sobol sequence",
 }
-
-
-def output_label(row, labels) -> str:
-    """'max right front, 2nd obst. [mm]'."""
-    channel = labels.get(row["channel"], row["channel"])
-    window = window_label(row["window"]) if isinstance(row["window"], str) else ""
-    unit = f" [{row['unit']}]" if row["unit"] not in ("-", "") else ""
-    return f"{row['metric']} {channel}" + (f", {window}" if window else "") + unit
 
 
 def statistics_table_html(table: pd.DataFrame, labels, settings) -> str:
