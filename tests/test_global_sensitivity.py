@@ -324,3 +324,25 @@ def test_the_workflow_gives_the_closed_form_at_every_design_point_and_its_indice
     for (factor, index), (value, half_width) in ((k, v) for k, v in expected.items() if isinstance(k, tuple)):
         assert table.loc[(factor, index), "value"] == pytest.approx(value, rel=1e-4, abs=1e-6)
         assert table.loc[(factor, index), "half_width"] == pytest.approx(half_width, rel=1e-2, abs=1e-4)
+
+
+def test_the_variance_shares_eq5_predicts_equal_sobol_st_for_a_linear_output():
+    """y = c·x with independent uniform factors: S_i = c_i x0_i / y0, and (S_i s_i)² / Σ (S_j s_j)² is the
+    exact ST_i, which SALib's estimate matches within its interval."""
+    from vdstudy.kinds.global_sensitivity.report import linear_shares
+
+    c = np.array([2.0, -1.0, 0.5])
+    bounds = [(0.9, 1.1), (0.8, 1.2), (0.95, 1.05)]
+    spec = settings("sobol", bounds, 2048)
+    x = sample(spec)
+    result = indices(spec, x, x @ c)
+    y0 = c.sum()  # at the nominal point x = 1
+    spread = {f"x{k + 1}": (high - low) / np.sqrt(12) for k, (low, high) in enumerate(bounds)}
+    frame = pd.DataFrame(
+        {"metric": "max", "channel": "y", "window": "w", "factor": list(spread), "relative_sensitivity": c / y0}
+    )
+    shares = linear_shares(frame, spread).set_index("factor")["relative_sensitivity"]
+    for k in range(3):
+        value, half_width = result[(f"x{k + 1}", "ST")]
+        assert abs(value - shares[f"x{k + 1}"]) <= half_width
+    assert shares.sum() == pytest.approx(1.0)

@@ -1,4 +1,4 @@
-# Opt-in (not in `make run`, about 15 min on 2 cores): Sobol indices of the Morris study's ten factors in
+# Opt-in (not in `make run`, 18 min on 2 cores): Sobol indices of the Morris study's ten factors in
 # studies/, on Saltelli's design of 64 base points: 64 × 12 = 768 cases, with the nominal point and its ten steps
 # 779. S1 and ST with bootstrap intervals; the convergence table shows them at 2, 4, … 64 base points.
 name: trolleybus_10kmh_sobol

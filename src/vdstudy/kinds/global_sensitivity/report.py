@@ -9,14 +9,15 @@ from markupsafe import Markup
 from matplotlib.figure import Figure
 
 from vdstudy.analysis.findings import verdict
-from vdstudy.factors import EXTREMES, KEY, SAMPLE_PREFIX
+from vdstudy.factors import EXTREMES, KEY, SAMPLE_PREFIX, design_rows, nominal_value
 from vdstudy.kinds.global_sensitivity import block_size
 from vdstudy.plan import StudyPlan
 from vdstudy.report.sections import Results, common_sections, inline_svg
 from vdstudy.report.tables import output_label
 
 MAIN_INDEX = {"morris": "mu_star", "sobol": "ST"}
-RANKED_BY = {"morris": "mu_star_relative", "sobol": "ST"}  # the global measure beside |S|
+RANKED_BY = {"morris": "mu_star_relative", "sobol": "ST"}  # the global measure beside eq. 5's
+LOCAL_MEASURE = {"morris": "|S|", "sobol": "(S s)² share"}  # eq. 5's measure of the same quantity
 TABLED = {
     "morris": ("mu_star", "mu_star_relative", "sigma"),
     "sobol": ("ST", "S1"),
@@ -41,6 +42,15 @@ def measure(table: pd.DataFrame, index: str) -> pd.DataFrame:
     else:
         rows = table[table["index"] == index]
     return rows.dropna(subset=["value"])
+
+
+def linear_shares(one_at_a_time: pd.DataFrame, spread: dict[str, float]) -> pd.DataFrame:
+    """one_at_a_time.csv with |S| replaced by the share of the variance that S predicts for an output linear in
+    independent factors: (S_i s_i)² / Σ_j (S_j s_j)², s_i the relative standard deviation of factor i in the
+    design. Sobol's ST is that share exactly for such an output, so the two compare number for number."""
+    weight = (one_at_a_time["relative_sensitivity"] * one_at_a_time["factor"].map(spread)) ** 2
+    total = weight.groupby([one_at_a_time[k] for k in KEY], dropna=False).transform("sum")
+    return one_at_a_time.assign(relative_sensitivity=weight / total.where(total > 0))
 
 
 def ranking(table: pd.DataFrame, index: str) -> pd.Series:
@@ -200,7 +210,13 @@ def global_sections(plan: StudyPlan, results: Results) -> dict:
         ),
     }
     ranked_by = RANKED_BY[settings.method]
+    if settings.method == "sobol":  # eq. 5's variance shares if the outputs were linear in the factors
+        spread = design_rows(plan, settings.factors).std(axis=0) / [
+            nominal_value(f, plan.loaded.vehicle) for f in settings.factors
+        ]
+        one_at_a_time = linear_shares(one_at_a_time, dict(zip(factors, spread, strict=True)))
     sections["ranked_by"] = SYMBOL[ranked_by]
+    sections["local_measure"] = LOCAL_MEASURE[settings.method]
     sections["ranking"] = rankings(computed, one_at_a_time, ranked_by)
     sections["findings"] = checked_findings(settings.findings, computed, one_at_a_time, ranked_by)
     return sections
