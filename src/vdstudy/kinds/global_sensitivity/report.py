@@ -86,6 +86,12 @@ def decimals(values: np.ndarray) -> int:
     return int(np.clip(2 - np.floor(np.log10(finite.max())), 0, 4))
 
 
+def fixed(value: float, digits: int) -> str:
+    """`value` with `digits` decimals; a small negative estimate that rounds to zero shows as 0, not -0."""
+    text = f"{value:.{digits}f}"
+    return text.lstrip("-") if float(text) == 0 else text
+
+
 def index_table_html(table: pd.DataFrame, index: str, labels, factors, caption: str) -> str:
     """Rows: outputs (with their unit where the index has it); columns: factors; cells 'value ± half-width' of
     `index` in one format (`decimals`), '—' where it has no value."""
@@ -97,7 +103,7 @@ def index_table_html(table: pd.DataFrame, index: str, labels, factors, caption: 
         cell=[
             "—"
             if not np.isfinite(v)
-            else f"{v:.{digits}f}" + (f"<br><small>± {h:.{digits}f}</small>" if np.isfinite(h) else "")
+            else fixed(v, digits) + (f"<br><small>± {h:.{digits}f}</small>" if np.isfinite(h) else "")
             for v, h in zip(rows["value"], rows["half_width"], strict=True)
         ]
     )
