@@ -346,3 +346,18 @@ def test_the_variance_shares_eq5_predicts_equal_sobol_st_for_a_linear_output():
         value, half_width = result[(f"x{k + 1}", "ST")]
         assert abs(value - shares[f"x{k + 1}"]) <= half_width
     assert shares.sum() == pytest.approx(1.0)
+
+
+def test_a_factor_in_a_unit_is_the_groups_rate(tmp_path):
+    """suspension_damping as a rate of 0.6 … 1.8 kN s/m on the quarter car's 1.2 kN s/m: each case scales the
+    group by rate / 1.2 kN s/m, and the design holds the rates."""
+    path = tmp_path / "study.yaml"
+    unit = "{group: suspension_damping, low: 0.6, high: 1.8, unit: kN s/m}"
+    path.write_text(fixture_text(GS_FIXTURE, ("{group: suspension_damping, low: 0.5, high: 1.5}", unit)))
+    plan = make_plan(path)
+    settings = plan.loaded.study.global_sensitivity
+    rates = design_rows(plan, settings.factors)[:, 1]
+    assert rates.min() == pytest.approx(0.6) and rates.max() == pytest.approx(1.8) and np.ptp(rates) > 1
+    scales = [c.scales["suspension_damping"] for c in plan.cases if c.name.startswith("sample")]
+    assert scales == pytest.approx(list(rates / 1.2))
+    assert sample(settings)[:, 1] == pytest.approx(rates)
