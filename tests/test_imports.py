@@ -45,6 +45,13 @@ def heavy_modules_among(code: str, heavy: tuple[str, ...]) -> list[str]:
     return eval(result.stdout.strip().splitlines()[-1])
 
 
+@pytest.fixture(scope="module")
+def warm_design_cache():
+    """A sampled study's design is computed once (SALib, scipy.stats), then read from the design cache."""
+    warm = "import glob\nfrom vdstudy.plan import make_plan\nfor f in sorted(glob.glob('studies/*.yaml')): make_plan(f)"
+    subprocess.run([sys.executable, "-c", warm], cwd=ROOT, check=True, capture_output=True, timeout=300)
+
+
 @pytest.mark.parametrize(
     "code",
     [
@@ -56,10 +63,7 @@ def heavy_modules_among(code: str, heavy: tuple[str, ...]) -> list[str]:
         "import glob\nfrom vdstudy.plan import make_plan\nfor f in sorted(glob.glob('studies/*.yaml')): make_plan(f)",
     ],
 )
-def test_light_jobs_load_no_drake_and_no_solvers(code):
-    # a sampled study's design is computed once (SALib, scipy.stats) and read from the design cache afterwards
-    warm = "import glob\nfrom vdstudy.plan import make_plan\nfor f in sorted(glob.glob('studies/*.yaml')): make_plan(f)"
-    subprocess.run([sys.executable, "-c", warm], cwd=ROOT, check=True, capture_output=True, timeout=300)
+def test_light_jobs_load_no_drake_and_no_solvers(code, warm_design_cache):
     heavy = heavy_modules(code)
     assert heavy == [], heavy[:10]
 

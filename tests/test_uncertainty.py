@@ -88,7 +88,7 @@ def test_an_uncertainty_study_with_failed_cases_through_the_workflow(tmp_path):
     assert 0 < len(failed) < len(names) / 2
     exceedance = pd.read_csv(results / "exceedance.csv")
     first = exceedance.iloc[0]
-    assert (first["limit"], first["exceeding"], first["samples_used"]) == ("case did not complete", len(failed), 32)
+    assert (first["limit"], first["exceeding"], first["samples_used"]) == ("case did not complete", len(failed), 16)
     travel = metrics.query("metric == 'min' and channel == 'suspension_deflection' and case.str.startswith('sample')")
     for window, values in travel.groupby("window"):
         row = exceedance[(exceedance["limit"] == "bump stop") & (exceedance["window"] == window)].iloc[0]
@@ -101,7 +101,7 @@ def test_an_uncertainty_study_with_failed_cases_through_the_workflow(tmp_path):
     assert mean["value"] == pytest.approx(body[body["case"].isin(names)]["value"].mean(), rel=1e-5)  # 6 digits
     assert mean["low"] < mean["value"] < mean["high"]
     report = (results / "report.html").read_text()
-    assert f"{len(failed)} of 32 cases did not complete" in report and "bump stop" in report
+    assert f"{len(failed)} of 16 cases did not complete" in report and "bump stop" in report
 
 
 @pytest.mark.parametrize(
@@ -112,8 +112,8 @@ def test_an_uncertainty_study_with_failed_cases_through_the_workflow(tmp_path):
             ("channels: [suspension_deflection], below", "channels: [tire_force], below"),
             ["uncertainty.limits[0].channels[0]"],
         ),
-        (("samples: 32", "samples: 30\n  outputs: [{metric: rms}]"), ["uncertainty.outputs[0].metric", "'rms'"]),
-        (("sampling: latin_hypercube\n  samples: 32", "sampling: sobol\n  samples: 30"), ["power of two"]),
+        (("samples: 16", "samples: 16\n  outputs: [{metric: rms}]"), ["uncertainty.outputs[0].metric", "'rms'"]),
+        (("sampling: latin_hypercube\n  samples: 16", "sampling: sobol\n  samples: 30"), ["power of two"]),
         (
             (
                 "{group: tire_stiffness, low: 0.9, high: 1.1}",
@@ -138,4 +138,4 @@ def test_bad_input_names_the_file_and_the_key(tmp_path, replacement, fragments):
 def test_the_fixture_plans_its_nominal_point_and_samples():
     plan = make_plan(FIXTURE)
     names = [c.name for c in plan.cases if c.check is None]
-    assert names == ["baseline", *(sample_name(i) for i in range(32))]
+    assert names == ["baseline", *(sample_name(i) for i in range(16))]
