@@ -34,6 +34,7 @@ BUILT_IN = (
     "identification",
     "global_sensitivity",
     "uncertainty",
+    "optimization",
 )
 
 

@@ -9,20 +9,19 @@ from __future__ import annotations
 
 import io
 import json
-import time
 from concurrent.futures import Executor
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from vdstudy import case_metrics
 from vdstudy.cases import Case
 from vdstudy.files import atomic_write
 from vdstudy.kinds.identification.settings import Stage
 from vdstudy.kinds.identification.targets import model_values
-from vdstudy.plan import StudyPlan, make_plan
+from vdstudy.plan import StudyPlan
 from vdstudy.scaling import SIDE_SEPARATOR
 
 
@@ -30,26 +29,13 @@ class EvaluationError(RuntimeError):
     """A simulation of the fit failed: the fit stops with the factors and the reason."""
 
 
-@lru_cache(maxsize=4)
-def _plan(study_path: str) -> StudyPlan:
-    return make_plan(study_path)
-
-
 def simulate_metrics(study_path: str, case: Case) -> tuple[str, float]:
     """Run one case in a worker process; its metrics table (extremes and the study's metrics) as CSV text and
-    the wall time [s] (picklable)."""
-    from vdstudy.analysis.extremes import case_extremes
-    from vdstudy.metrics.table import case_metrics
-    from vdstudy.simulate import run_case
-
-    start = time.perf_counter()
-    plan = _plan(study_path)
-    try:
-        histories, record = run_case(plan, case)
-    except (ArithmeticError, RuntimeError) as exc:  # numerical failures (Drake, statics, NaN state)
-        raise EvaluationError(f"case with scales {case.scales} failed: {exc}") from None
-    metrics = case_metrics(histories, record, plan.loaded.study.metrics, case_extremes(histories, record))
-    return metrics.to_csv(index=False), time.perf_counter() - start
+    the wall time [s] (picklable). A failed simulation stops the fit (EvaluationError)."""
+    entry = case_metrics.simulate_metrics(study_path, case)
+    if entry["status"] == "failed":
+        raise EvaluationError(f"case with scales {case.scales} failed: {entry['reason']}")
+    return entry["metrics"], entry["wall_s"]
 
 
 def scale_key(parameter) -> str:

@@ -1,0 +1,148 @@
+"""Kind `optimization`: design variables (parameter-group factors or rates) chosen by Optuna to minimise or
+maximise per-case metrics under constraints, every trial judged on the scenarios of other study files.
+
+Its cases are decided while it runs, so one `optimize` job per study runs the trials in a process pool
+(kinds/optimization/run.py), keeps the optimizer's state in an SQLite database (a killed run resumes, a larger
+budget goes on from the trials done) and writes the files of OUTPUTS; every trial's scenario is one case of that
+scenario's study, cached by its inputs hash.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from vdstudy.factors import EXTREMES, check_outputs, nominal_value, rate_dimension
+from vdstudy.kinds.optimization.settings import Optimization
+from vdstudy.registry import Driver, StudyKind
+from vdstudy.schema.errors import InputError
+from vdstudy.units import UnitError, in_unit, unit_scale
+
+BLOCK = "optimization"
+OUTPUTS = (
+    "optimization_trials.csv",  # per trial: state, variables, objectives, constraints and their margins, Pareto
+    "optimization.json",  # status, budget, baseline and best designs, cache share, parallel efficiency
+)
+
+
+def scenario_path(loaded, scenario) -> Path:
+    return loaded.path.parent / scenario.study
+
+
+def check(path: Path, loaded):
+    """Variables name parameter groups and keep their laws above zero over their range; scenarios are studies
+    on the same vehicle file that drive at a speed; objectives and constraints name metrics their scenarios
+    compute, and a constraint of an extreme is in a unit of its channels."""
+    settings = loaded.study.optimization
+    _check_variables(path, loaded, settings.variables)
+    scenarios = {}
+    for k, scenario in enumerate(settings.scenarios):
+        key = f"{path}: {BLOCK}.scenarios[{k}]"
+        file = scenario_path(loaded, scenario)
+        if not file.is_file():
+            raise InputError(f"{key}.study: {str(file)!r} does not exist")
+        other = _load(file)
+        if other.study.kind == BLOCK:
+            raise InputError(f"{key}.study: {file} is itself an optimization; name a study of one excitation")
+        if other.vehicle_path.resolve() != loaded.vehicle_path.resolve():
+            raise InputError(
+                f"{key}.study: {file} drives {other.vehicle_path}, not this study's vehicle {loaded.vehicle_path}"
+            )
+        if other.study.driven and (scenario.speed or other.study.speed) is None:
+            raise InputError(f"{key}.speed: {file} gives no speed (e.g. a sweep's axis), so the scenario needs one")
+        groups = {g.name for g in other.vehicle_for(other.study.variant).parameter_groups}
+        for i, variable in enumerate(settings.variables):
+            if variable.group not in groups:
+                raise InputError(
+                    f"{path}: {BLOCK}.variables[{i}].group: {variable.group!r} is not a parameter group of the "
+                    f"variant {other.study.variant} that scenario {scenario.name!r} runs"
+                )
+        scenarios[scenario.name] = other
+    for what, criteria in (("objectives", settings.objectives), ("constraints", settings.constraints)):
+        for k, criterion in enumerate(criteria):
+            key = f"{BLOCK}.{what}[{k}]"
+            unknown = [s for s in criterion.scenarios if s not in scenarios]
+            if unknown:
+                raise InputError(f"{path}: {key}.scenarios: {unknown} are not scenarios ({list(scenarios)})")
+            for name in criterion.scenarios or scenarios:
+                check_outputs(path, scenarios[name], [criterion.output], f"{key} (scenario {name})")
+            if what == "constraints" and criterion.metric in EXTREMES:
+                _check_limit_unit(path, f"{key}.{criterion.side}", criterion, scenarios)
+    return loaded
+
+
+def _load(file: Path):
+    from vdstudy.loading import load_study
+
+    return load_study(file)
+
+
+def _check_variables(path: Path, loaded, variables) -> None:
+    vehicle = loaded.vehicle
+    groups = {g.name for g in vehicle.parameter_groups}
+    for k, variable in enumerate(variables):
+        key = f"{path}: {BLOCK}.variables[{k}]"
+        if variable.group not in groups:
+            raise InputError(
+                f"{key}.group: {variable.group!r} is not a parameter group of {loaded.vehicle_path} "
+                f"(it has {sorted(groups)})"
+            )
+        if variable.unit is not None:
+            dimension = rate_dimension(vehicle, variable.group)
+            if dimension is None:
+                raise InputError(
+                    f"{key}.unit: a value in a unit needs group {variable.group!r} to hold linear springs or linear "
+                    "dampers of one common rate; give factors (no unit) instead"
+                )
+            if variable.part != "whole":
+                raise InputError(f"{key}.unit: one side of a law ({variable.part}) is scaled by a factor, not a rate")
+            try:
+                unit_scale(variable.unit, dimension)
+            except UnitError as exc:
+                raise InputError(f"{key}.unit: {exc}") from None
+        if variable.low / nominal_value(variable, vehicle) <= 0:
+            unit = f" {variable.unit}" if variable.unit else ""
+            raise InputError(
+                f"{key}.low: {variable.low:g}{unit} makes the laws of group {variable.group!r} zero or negative "
+                "(a stiffness or damping below zero); the range must stay above zero"
+            )
+
+
+def _check_limit_unit(path: Path, key: str, constraint, scenarios: dict) -> None:
+    for name in constraint.scenarios or scenarios:
+        other = scenarios[name]
+        for channel in constraint.channels or other.channels:
+            unit = other.vehicle.channel(channel).unit
+            try:
+                in_unit(constraint.limit, unit)
+            except UnitError as exc:
+                raise InputError(f"{path}: {key}: {exc} (channel {channel!r} of scenario {name!r})") from None
+
+
+def scenario_files(loaded) -> list[Path]:
+    """The scenarios' study files: inputs of the optimize job."""
+    return [scenario_path(loaded, s) for s in loaded.study.optimization.scenarios]
+
+
+def trial_statuses(directory: Path) -> dict[str, str]:
+    """The optimization's status for the index, from optimization.json."""
+    import json
+
+    summary = json.loads((directory / "optimization.json").read_text())
+    return {"optimization": summary["status"]}
+
+
+KIND = StudyKind(
+    name="optimization",
+    description="design variables chosen by Optuna (TPE, NSGA-II) to minimise metrics under constraints, on the "
+    "scenarios of other study files",
+    settings=Optimization,
+    check=check,
+    cases=lambda baseline, loaded: [],
+    data_files=scenario_files,
+    statuses="vdstudy.kinds.optimization:trial_statuses",
+    driver=Driver(job="optimize", run="vdstudy.kinds.optimization.run:optimize", threads=2),
+    outputs=OUTPUTS,
+    starts_itself="whose scenarios' study files give the excitations",
+    duration=lambda settings: 0.0,
+    report="vdstudy.kinds.optimization.report:report_sections",
+)
