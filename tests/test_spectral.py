@@ -32,12 +32,12 @@ def quarter_car_with_accelerometer(write_yaml):
     return write_yaml("quarter_car.yaml", data)
 
 
-def by_hand(frequency: np.ndarray) -> dict[str, np.ndarray]:
+def by_hand(frequency: np.ndarray, tire_damping: float = CT) -> dict[str, np.ndarray]:
     """The 2-DOF quarter car's responses to the road height [per m]: [−ω² M + jω C + K] z = [0, k_t + jω c_t] h;
     body acceleration −ω² z_s [m/s²], tire force (k_t + jω c_t)(1 − z_u) [kN], suspension deflection z_s − z_u
     [mm] (extension positive)."""
     omega = 2 * np.pi * frequency
-    tire = KT + 1j * omega * CT
+    tire = KT + 1j * omega * tire_damping
     suspension = KS + 1j * omega * CS
     matrices = np.empty((omega.size, 2, 2), dtype=complex)
     matrices[:, 0, 0] = -(omega**2) * MS + suspension

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vdstudy.factors import EXTREMES, check_outputs, nominal_value, rate_dimension
+from vdstudy.factors import EXTREMES, nominal_value, rate_dimension
 from vdstudy.kinds.optimization.settings import Optimization
 from vdstudy.registry import Driver, StudyKind
 from vdstudy.schema.errors import InputError
@@ -64,10 +64,25 @@ def check(path: Path, loaded):
             if unknown:
                 raise InputError(f"{path}: {key}.scenarios: {unknown} are not scenarios ({list(scenarios)})")
             for name in criterion.scenarios or scenarios:
-                check_outputs(path, scenarios[name], [criterion.output], f"{key} (scenario {name})")
+                _check_criterion(path, key, criterion, name, scenarios[name])
             if what == "constraints" and criterion.metric in EXTREMES:
                 _check_limit_unit(path, f"{key}.{criterion.side}", criterion, scenarios)
     return loaded
+
+
+def _check_criterion(path: Path, key: str, criterion, name: str, other) -> None:
+    """The criterion's metric is computed by the scenario's study, on channels it monitors."""
+    known = {*EXTREMES, *(m.name for m in other.study.metrics)}
+    if criterion.metric not in known:
+        raise InputError(
+            f"{path}: {key}.metric: {criterion.metric!r} is not computed by scenario {name} ({other.path}: it "
+            f"computes {sorted(known)})"
+        )
+    for i, channel in enumerate(criterion.channels):
+        if channel not in other.channels:
+            raise InputError(
+                f"{path}: {key}.channels[{i}]: {channel!r} is not monitored by scenario {name} ({other.path})"
+            )
 
 
 def _load(file: Path):
@@ -140,7 +155,7 @@ KIND = StudyKind(
     cases=lambda baseline, loaded: [],
     data_files=scenario_files,
     statuses="vdstudy.kinds.optimization:trial_statuses",
-    driver=Driver(job="optimize", run="vdstudy.kinds.optimization.run:optimize", threads=2),
+    driver=Driver(job="optimize", run="vdstudy.kinds.optimization.run:optimize"),
     outputs=OUTPUTS,
     starts_itself="whose scenarios' study files give the excitations",
     duration=lambda settings: 0.0,

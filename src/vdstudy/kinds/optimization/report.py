@@ -139,6 +139,13 @@ def characteristics_figure(plan: StudyPlan, design: dict[str, float]) -> Figure:
     return figure
 
 
+def _excitation_words(excitation) -> str:
+    words = excitation_module(excitation).describe(excitation)
+    if not words and excitation.kind == "obstacle_track":
+        words = f"obstacle track, {len(excitation.obstacles)} obstacles, run-out {excitation.run_out:g} m"
+    return words
+
+
 def scenario_facts(plan: StudyPlan) -> list[dict]:
     """Per scenario: its study file, excitation in words, speed [km/h] and solver."""
     facts = []
@@ -148,7 +155,7 @@ def scenario_facts(plan: StudyPlan) -> list[dict]:
         facts.append(
             {
                 "scenario": scenario,
-                "excitation": excitation_module(study.excitation).describe(study.excitation),
+                "excitation": _excitation_words(study.excitation),
                 "speed_km_per_h": speed * 3.6 if speed else None,
                 "solver": study.solver.model_dump(),
                 "variant": study.variant,

@@ -60,6 +60,7 @@ def optimize(study: Path, results: Path, workers: int) -> None:
             trials = optuna_study.get_trials(deepcopy=False)
             running = [t for t in trials if t.state == optuna.trial.TrialState.RUNNING]
             if first:
+                running = _fail_half_asked(optuna_study, running, distributions)
                 run["resumed"], first = len(running), False
             if not running and len(trials) >= settings.trials:
                 break
@@ -74,6 +75,22 @@ def optimize(study: Path, results: Path, workers: int) -> None:
     atomic_write(results / "optimization_trials.csv", lambda p: table.to_csv(p, index=False, float_format="%.8g"))
     atomic_write(results / "optimization.json", lambda p: p.write_text(json.dumps(summary, indent=2) + "\n"))
     print(f"optimization of {plan.name}: {summary['message']}", file=sys.stderr)
+
+
+def _fail_half_asked(study, running: list, distributions: dict) -> list:
+    """The running trials left by a killed run, less those killed while being asked (not every variable stored),
+    which are told as failed."""
+    import optuna
+
+    complete = []
+    for frozen in running:
+        if set(frozen.params) == set(distributions):
+            complete.append(frozen)
+            continue
+        trial = optuna.trial.Trial(study, frozen._trial_id)
+        trial.set_user_attr("failed", "interrupted while its design was being asked")
+        study.tell(trial, state=optuna.trial.TrialState.FAIL)
+    return complete
 
 
 def baseline_design(plan) -> dict[str, float]:

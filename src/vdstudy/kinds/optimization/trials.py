@@ -123,7 +123,7 @@ def criterion_value(criterion, evaluation: dict, scenarios) -> tuple[float, str]
 
 
 def _selected(metrics: pd.DataFrame, criterion) -> np.ndarray:
-    chosen = (metrics["metric"] == criterion.metric).to_numpy()
+    chosen = (metrics["metric"] == criterion.metric).to_numpy().copy()
     if criterion.channels:
         chosen &= metrics["channel"].isin(criterion.channels).to_numpy()
     if criterion.windows:
