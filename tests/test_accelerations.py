@@ -34,15 +34,17 @@ def test_the_acceleration_of_a_free_decay_is_minus_k_x_plus_c_v_over_m(write_yam
     }
     vehicle = load_vehicle(_with_channels(one_dof(write_yaml, damping=f"{c} N s/m"), [mass_z], write_yaml, "v.yaml"))
     system = build_system(vehicle)
-    times, states, _ = integrate(system, np.array([x0, 0.0]), 0.5, Solver(accuracy=1e-6))
-    ours = channel_values(system, ("mass_z",), times, states, np.zeros(1))["mass_z"]
+    times, states, rates, _ = integrate(system, np.array([x0, 0.0]), 0.5, Solver(accuracy=1e-6))
+    ours = channel_values(system, ("mass_z",), times, states, np.zeros(1))["mass_z"]  # by the forward dynamics
+    recorded = channel_values(system, ("mass_z",), times, states, np.zeros(1), rates=rates)["mass_z"]
     omega_n, zeta = np.sqrt(k / m), c / (2 * np.sqrt(k * m))
     omega_d = omega_n * np.sqrt(1 - zeta**2)
     decay = np.exp(-zeta * omega_n * times)
     x = x0 * decay * (np.cos(omega_d * times) + zeta * omega_n / omega_d * np.sin(omega_d * times))
     v = -x0 * decay * omega_n**2 / omega_d * np.sin(omega_d * times)
-    # measured 1.7e-5 of the largest acceleration k x0 / m at accuracy 1e-6
+    # measured 1.7e-5 of the largest acceleration k x0 / m at accuracy 1e-6, from the recorded rates 1.7e-5
     assert np.max(np.abs(ours - (-(k * x + c * v) / m))) <= 2e-4 * k * x0 / m
+    assert np.max(np.abs(recorded - (-(k * x + c * v) / m))) <= 2e-4 * k * x0 / m
 
 
 def test_the_sprung_acceleration_over_an_obstacle_matches_an_independent_integration(write_yaml):
@@ -128,8 +130,8 @@ def test_a_turning_body_in_its_own_axes_has_centripetal_and_tangential_parts(wri
     system = build_system(load_vehicle(write_yaml("hinge.yaml", HINGE)))
     inertia = 2.0 + 10.0 * 0.5**2  # about the hinge [kg m²]
     omega, theta0 = np.sqrt(200.0 / inertia), 0.3
-    times, states, _ = integrate(system, np.array([theta0, 0.0]), 2.0, Solver(accuracy=1e-7))
-    ours = channel_values(system, ("tip_x", "tip_z"), times, states, np.zeros(1))
+    times, states, rates, _ = integrate(system, np.array([theta0, 0.0]), 2.0, Solver(accuracy=1e-7))
+    ours = channel_values(system, ("tip_x", "tip_z"), times, states, np.zeros(1), rates=rates)
     theta_rate = -theta0 * omega * np.sin(omega * times)
     theta_acceleration = -theta0 * omega**2 * np.cos(omega * times)
     scale = theta0 * omega**2

@@ -153,8 +153,14 @@ def test_a_spectral_metric_reruns_the_cases_and_a_time_domain_metric_does_not(wr
     assert after_spectral.fingerprint(case) != before.fingerprint(case)
 
 
-@pytest.mark.parametrize("study", sorted((ROOT / "studies/extra").glob("*.yaml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "study",
+    sorted([*(ROOT / "studies/extra").glob("*.yaml"), *(ROOT / "studies/scenarios").glob("*.yaml")]),
+    ids=lambda p: p.stem,
+)
 def test_the_opt_in_studies_plan(study):
-    """The opt-in studies of studies/extra/ (README) stay valid though `make run` does not run them: each loads,
-    passes every input check and plans its cases."""
-    assert make_plan(study).cases
+    """The opt-in studies of studies/extra/ (README) and the optimizations' scenarios of studies/scenarios/ stay
+    valid though `make run` does not run them: each loads, passes every input check (an optimization's loads its
+    scenarios' studies) and plans its cases (an optimization has none before it runs)."""
+    plan = make_plan(study)
+    assert plan.cases or plan.loaded.study.kind == "optimization"

@@ -86,7 +86,7 @@ def test_free_decay_of_a_damped_one_dof_oscillator_matches_the_analytic_solution
     m, k, c, x0 = 100.0, 40e3, 400.0, 0.02
     vehicle = load_vehicle(one_dof(write_yaml, damping=f"{c} N s/m"))  # 100 kg, 40 kN/m
     solver = Solver(integrator=integrator, accuracy=1e-6)
-    times, states, _ = integrate(build_system(vehicle), np.array([x0, 0.0]), 1.0, solver)
+    times, states, _, _ = integrate(build_system(vehicle), np.array([x0, 0.0]), 1.0, solver)
     omega_n = np.sqrt(k / m)
     zeta = c / (2 * np.sqrt(k * m))
     omega_d = omega_n * np.sqrt(1 - zeta**2)

@@ -135,7 +135,7 @@ def _quarter_car_lift_off(write_yaml, speed: str):
         plan.loaded.vehicle, TrackRoad.from_track(plan.loaded.study.excitation), plan.loaded.study.speed
     )
     x0 = system.rest_state(solve_static_equilibrium(system).q)
-    times, states, _ = integrate(system, x0, plan.duration, plan.loaded.study.solver)
+    times, states, _, _ = integrate(system, x0, plan.duration, plan.loaded.study.solver)
     return tire_lift_off(system, times, system.forces.evaluate(times, states)[2])["tire"]
 
 
@@ -177,7 +177,7 @@ def test_energy_is_conserved_without_damping():
     q_static = solve_static_equilibrium(system).q
     q0 = q_static.copy()
     q0[system.plant_model.coordinate_index[("front_body_motion", "bounce")][0]] += 0.03
-    times, states, _ = integrate(
+    times, states, _, _ = integrate(
         system, system.rest_state(q0), 10.0, Solver(accuracy=1e-7, max_step="5 ms", output_step="10 ms")
     )
     context = system.plant.CreateDefaultContext()

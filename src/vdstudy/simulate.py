@@ -73,9 +73,10 @@ def integrate(
     solver: Solver,
     accuracy: float | None = None,
     output_step: float | None = None,
-) -> tuple[np.ndarray, np.ndarray, dict]:
-    """Integrate from state x0 for `duration` [s]; states sampled every `output_step` [s] (default the solver's)
-    from the steps' cubic Hermite segments (vdstudy.model.step_record). An error-controlled explicit integrator's
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+    """Integrate from state x0 for `duration` [s]: (times, states, their time derivatives, statistics), sampled
+    every `output_step` [s] (default the solver's) from the steps' cubic Hermite segments
+    (vdstudy.model.step_record). An error-controlled explicit integrator's
     largest step is capped at `vdstudy.model.stable_step.stable_max_step` when that is below the solver's
     max_step."""
     simulator = Simulator(system.diagram)
@@ -103,21 +104,22 @@ def integrate(
         "derivative_evaluations": integrator.get_num_derivative_evaluations(),
         "largest_step_s": integrator.get_largest_step_size_taken(),
     }
-    return times, steps.sampled(times), statistics
+    return times, *steps.sampled(times), statistics
 
 
 def _drive(plan: StudyPlan, case: Case, system: VehicleSystem, duration: float):
-    """(times, states, static q, how the equilibrium was solved, statistics) of the run from static equilibrium."""
+    """(times, states, their time derivatives, static q, how the equilibrium was solved, statistics) of the run
+    from static equilibrium."""
     equilibrium = solve_static_equilibrium(system)
     x0 = system.rest_state(equilibrium.q + offset_vector(system, plan.loaded, case.offsets))
     solver = plan.loaded.study.solver
-    times, states, statistics = integrate(system, x0, duration, solver, case.accuracy, case.output_step)
+    times, states, rates, statistics = integrate(system, x0, duration, solver, case.accuracy, case.output_step)
     statics = {
         "method": f"solved: {equilibrium.method}",
         "residual": equilibrium.residual,
         "evaluations": equilibrium.iterations,
     }
-    return times, states, equilibrium.q, statics, statistics
+    return times, states, rates, equilibrium.q, statics, statistics
 
 
 def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
@@ -133,12 +135,13 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     static = study.excitation is not None and study.excitation.kind == "static_load"
     if static:
         times, states, q_static, statics, statistics = static_load_run(system, study.excitation.steps)
+        rates = None  # load steps, not a motion: an acceleration channel is the forward dynamics' at each
     else:
-        times, states, q_static, statics, statistics = _drive(plan, case, system, duration)
+        times, states, rates, q_static, statics, statistics = _drive(plan, case, system, duration)
     simulation_wall = time.perf_counter() - sim0
     check_finite(times, states, state_names(system), "state")
     elements = system.forces.evaluate(times, states)  # once, for the channels, lift-off and plausibility
-    values = channel_values(system, plan.loaded.channels, times, states, q_static, elements)
+    values = channel_values(system, plan.loaded.channels, times, states, q_static, elements, rates)
     check_finite(times, np.array(list(values.values())), list(values), "channel")
     deflection, _, force = elements
     lift_off = tire_lift_off(system, times, force)

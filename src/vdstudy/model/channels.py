@@ -19,9 +19,11 @@ def channel_values(
     states: np.ndarray,
     q_static: np.ndarray,
     elements: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+    rates: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Values of the named channels in their own units at `times` [s]; `states` is [q; v; z] × samples;
-    `elements`: ElementForces.evaluate(times, states) if the caller has it already."""
+    `elements`: ElementForces.evaluate(times, states) if the caller has it already; `rates`: the states' time
+    derivatives, if the caller has them (acceleration channels then take v̇ from them)."""
     vehicle, forces, nq = system.vehicle, system.forces, system.nq
     q = states[:nq]
     s, sd, element_force = elements if elements is not None else forces.evaluate(times, states)
@@ -32,7 +34,7 @@ def channel_values(
     if accelerations:
         from vdstudy.model.accelerations import point_accelerations
 
-        displacements |= point_accelerations(system, accelerations, times, states)
+        displacements |= point_accelerations(system, accelerations, times, states, rates)
     out = {}
     for name in names:
         channel = vehicle.channel(name)

@@ -30,9 +30,11 @@ class StepRecord:
 
         simulator.set_monitor(monitor)
 
-    def sampled(self, times: np.ndarray) -> np.ndarray:
-        """States (state size × samples) at `times` [s] within the recorded span, by the cubic Hermite segment
-        of the step each time falls in (a time on a step boundary: the later step's start, the same value)."""
+    def sampled(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """States and their time derivatives (each state size × samples) at `times` [s] within the recorded span,
+        by the cubic Hermite segment of the step each time falls in and its derivative (a time on a step boundary:
+        the later step's start, the same value). The derivative is the recorded one at the steps' ends and the
+        segment's, quadratic, in between: its error is of the order h³ where the state's is h⁴."""
         knots = np.asarray(self._times)
         keep = np.append(np.diff(knots) > 0.0, True)  # a zero-length step (if any) adds no segment
         knots = knots[keep]
@@ -42,9 +44,7 @@ class StepRecord:
         h = knots[k + 1] - knots[k]
         s = (times - knots[k]) / h
         s2, s3 = s * s, s * s * s
-        return (
-            (2 * s3 - 3 * s2 + 1) * states[:, k]
-            + (s3 - 2 * s2 + s) * h * rates[:, k]
-            + (3 * s2 - 2 * s3) * states[:, k + 1]
-            + (s3 - s2) * h * rates[:, k + 1]
-        )
+        x0, r0, x1, r1 = states[:, k], rates[:, k], states[:, k + 1], rates[:, k + 1]
+        values = (2 * s3 - 3 * s2 + 1) * x0 + (s3 - 2 * s2 + s) * h * r0 + (3 * s2 - 2 * s3) * x1 + (s3 - s2) * h * r1
+        derivatives = (6 * (s2 - s) * (x0 - x1)) / h + (3 * s2 - 4 * s + 1) * r0 + (3 * s2 - 2 * s) * r1
+        return values, derivatives
