@@ -2,8 +2,9 @@
 # rear dampers, each a factor on the bilinear characteristic of Polach & Hajžman 2005) that trade ride comfort
 # against road holding on ISO 8608 class B and C roads at 50 km/h, with the air springs off their stops and the
 # tires no longer off the road than the vehicle's own over the 2005 paper's obstacles at 43 km/h (at that speed
-# every damper model of the paper lifts the tires, so "no lift-off" has no feasible design). The stops are
-# assumed, as in trolleybus_43kmh_uncertainty: -70 mm compression, +60 mm rebound from static.
+# all three damper models of the paper lift every tire, for 0.11 - 0.14 s: the limit is the vehicle's own
+# longest time off, 0.072 s per obstacle, plus 3 ms, not zero). The stops are assumed, as in
+# trolleybus_43kmh_uncertainty: -70 mm compression, +60 mm rebound from static.
 name: trolleybus_damper_optimization
 title: ŠKODA 21 Tr — shock-absorber settings, comfort against road holding (Pareto front)
 description: >

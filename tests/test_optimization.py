@@ -47,15 +47,16 @@ def quarter_car(write_yaml) -> Path:
 
 
 def road_study(write_yaml, name="road.yaml", shortest="0.02 m", longest="100 m", extra_metrics=()) -> Path:
-    """The quarter car at 72 km/h on 10 m of an ISO 8608 class B road (w = 2: white velocity), with the a_w (Wk) of
-    the body and the tire-load ratio by the frequency-domain method over `shortest` … `longest` wavelengths."""
+    """The quarter car at 72 km/h on 4 m of an ISO 8608 class B road (w = 2: white velocity), with the a_w (Wk) of
+    the body and the tire-load ratio by the frequency-domain method over `shortest` … `longest` wavelengths (which
+    need no long run: the metrics are the linear model's)."""
     metrics = [
         {"name": "a_w", "kind": "spectral", "quantity": "a_w", "weighting": "Wk", "channels": ["body_z"]},
         {"name": "load", "kind": "spectral", "quantity": "load_ratio", "channels": ["tire_force"]},
         *extra_metrics,
     ]
-    excitation = {"kind": "random_track", "psd": "iso8608", "profile_class": "B", "seed": 3, "length": "10 m"}
-    excitation |= {"fade_in": "5 m", "shortest_wavelength": shortest, "longest_wavelength": longest}
+    excitation = {"kind": "random_track", "psd": "iso8608", "profile_class": "B", "seed": 3, "length": "4 m"}
+    excitation |= {"fade_in": "2 m", "shortest_wavelength": shortest, "longest_wavelength": longest}
     study = {"title": "quarter car on a class B road", "kind": "baseline", "vehicle": "quarter_car.yaml"}
     study |= {
         "speed": "72 km/h",
@@ -187,35 +188,33 @@ def _driver(study: Path, results: Path) -> subprocess.Popen:
 @pytest.mark.slow
 def test_a_killed_optimization_resumes_to_the_result_of_an_uninterrupted_run(write_yaml, tmp_path):
     """SIGKILL to the driver and its workers once a few trials are done, the same command again: every trial of the
-    budget, none run twice (each case simulated once), the designs and values of a run never killed. Then the
-    storage removed: the same designs again, every case from the cache; then a larger budget: 4 trials more."""
+    budget, none run twice (each case simulated once). Then the storage removed and the same command: a run never
+    killed, whose designs are all in the case cache (a design the killed run did not ask would be simulated): the
+    same trials, no case simulated. Then a larger budget: 4 trials more, on from the 16."""
     quarter_car(write_yaml)
     road_study(write_yaml, shortest="0.5 m", longest="100 m")
     study = optimization_study(write_yaml, trials=16)
-    killed = tmp_path / "killed"
-    process = _driver(study, killed)
-    cases = killed / "optimization" / "cases"
+    results = tmp_path / "results"
+    process = _driver(study, results)
+    cases = results / "optimization" / "cases"
     deadline = time.monotonic() + 300
     while len(list(cases.glob("*.json"))) < 7 and process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
-    assert not (killed / "optimization.json").exists()  # it was killed before the end
-    resumed, summary = run_optimization(study, killed)
-    whole, _ = run_optimization(study, tmp_path / "whole")
+    assert not (results / "optimization.json").exists()  # it was killed before the end
+    resumed, summary = run_optimization(study, results)
+    assert len(resumed) == 16 and summary["cases_simulated"] <= 17 - 7
+    assert len(list(cases.glob("*.json"))) == 17  # the baseline and 16 distinct designs, each simulated once
+
+    (results / "optimization" / "optuna.db").unlink()
+    whole, summary = run_optimization(study, results)
     columns = ["trial", "state", "suspension_damping", "comfort", "road holding", "feasible"]
     pd.testing.assert_frame_equal(resumed[columns], whole[columns])
-    simulated_before = 7 - 1  # at least, besides the baseline
-    assert len(list(cases.glob("*.json"))) == 17  # the baseline and 16 distinct designs, each simulated once
-    assert summary["cases_simulated"] <= 17 - simulated_before
-
-    (killed / "optimization" / "optuna.db").unlink()
-    again, summary = run_optimization(study, killed)
-    pd.testing.assert_frame_equal(again[columns], whole[columns])
     assert summary["cases_simulated"] == 0 and summary["cache_share"] == 1.0
 
-    study.write_text(study.read_text().replace("trials: 16", "trials: 20"))  # a larger budget goes on from 16
-    extended, summary = run_optimization(study, killed)
+    study.write_text(study.read_text().replace("trials: 16", "trials: 20"))
+    extended, summary = run_optimization(study, results)
     assert len(extended) == 20 and summary["cases_simulated"] == 4 and not summary["started_over"]
     pd.testing.assert_frame_equal(extended.iloc[:16][columns], whole[columns])
 
