@@ -23,7 +23,14 @@ def environment(*folders: Path) -> Environment:
         keep_trailing_newline=True,
     )
     env.filters["significant"] = significant
+    env.filters["breakable"] = breakable
     return env
+
+
+def breakable(name: str) -> str:
+    """`name` with a zero-width space after each '_' and '@', where a narrow table header may wrap it
+    ('Sha_front@rebound')."""
+    return name.replace("_", "_\u200b").replace("@", "@\u200b")
 
 
 def significant(value: float | None, digits: int = 3) -> str:
