@@ -272,6 +272,10 @@ def test_a_pareto_front_of_two_objectives_through_the_workflow(write_yaml, tmp_p
             {"variables": [{"group": "suspension_damping", "unit": "kN/m", "low": 0.5, "high": 2}]},
             "optimization.variables[0].unit:",
         ),
+        (
+            {"objectives": [{"name": "comfort", "metric": "a_w", "windows": ["obstacle_1"]}]},
+            "optimization.objectives[0].windows[0]: 'obstacle_1' is not a window of scenario road (['run'])",
+        ),
     ],
 )
 def test_bad_input_names_the_file_and_the_key(write_yaml, block, message):

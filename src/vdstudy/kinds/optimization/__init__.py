@@ -133,6 +133,28 @@ def _check_limit_unit(path: Path, key: str, constraint, scenarios: dict) -> None
                 raise InputError(f"{path}: {key}: {exc} (channel {channel!r} of scenario {name!r})") from None
 
 
+def check_windows(plan) -> None:
+    """The criteria's windows are windows of their scenarios' cases (at the scenario's speed)."""
+    from vdstudy.cases import Case
+    from vdstudy.plan import make_plan
+
+    settings = plan.loaded.study.optimization
+    windows = {}
+    for scenario in settings.scenarios:
+        other = make_plan(scenario_path(plan.loaded, scenario))
+        case = other.resolved(Case(name=scenario.name, accuracy=1.0, speed=scenario.speed))
+        windows[scenario.name] = {w.name for w in case.windows}
+    for what, criteria in (("objectives", settings.objectives), ("constraints", settings.constraints)):
+        for k, criterion in enumerate(criteria):
+            for name in criterion.scenarios or windows:
+                for i, window in enumerate(criterion.windows):
+                    if window not in windows[name]:
+                        raise InputError(
+                            f"{plan.loaded.path}: {BLOCK}.{what}[{k}].windows[{i}]: {window!r} is not a window of "
+                            f"scenario {name} ({sorted(windows[name])})"
+                        )
+
+
 def scenario_files(loaded) -> list[Path]:
     """The scenarios' study files: inputs of the optimize job."""
     return [scenario_path(loaded, s) for s in loaded.study.optimization.scenarios]
@@ -153,6 +175,7 @@ KIND = StudyKind(
     settings=Optimization,
     check=check,
     cases=lambda baseline, loaded: [],
+    check_plan="vdstudy.kinds.optimization:check_windows",
     data_files=scenario_files,
     statuses="vdstudy.kinds.optimization:trial_statuses",
     driver=Driver(job="optimize", run="vdstudy.kinds.optimization.run:optimize"),

@@ -83,10 +83,12 @@ class Scenarios:
             entry = future.result()
             atomic_write(file, lambda p, entry=entry: p.write_text(json.dumps(entry)))
         out = [{"cases": {}, "simulated": 0, "simulation_wall_s": 0.0} for _ in designs]
+        unattributed = set(futures)  # a case two designs share was simulated once: for the first of them
         for k, name, file, _, _ in jobs:
             entry = json.loads(file.read_text())
             out[k]["cases"][name] = entry
-            if file in futures:
+            if file in unattributed:
+                unattributed.discard(file)
                 out[k]["simulated"] += 1
                 out[k]["simulation_wall_s"] += entry["wall_s"]
         return out
