@@ -34,13 +34,13 @@ def check(path: Path, loaded):
     compute, and a constraint of an extreme is in a unit of its channels."""
     settings = loaded.study.optimization
     _check_variables(path, loaded, settings.variables)
-    scenarios = {}
+    scenarios, studies = {}, {}  # by scenario name; by file (scenarios at several speeds share one)
     for k, scenario in enumerate(settings.scenarios):
         key = f"{path}: {BLOCK}.scenarios[{k}]"
         file = scenario_path(loaded, scenario)
         if not file.is_file():
             raise InputError(f"{key}.study: {str(file)!r} does not exist")
-        other = _load(file)
+        other = studies[file] = studies.get(file) or _load(file)
         if other.study.kind == BLOCK:
             raise InputError(f"{key}.study: {file} is itself an optimization; name a study of one excitation")
         if other.vehicle_path.resolve() != loaded.vehicle_path.resolve():
@@ -139,9 +139,10 @@ def check_windows(plan) -> None:
     from vdstudy.plan import make_plan
 
     settings = plan.loaded.study.optimization
-    windows = {}
+    windows, plans = {}, {}
     for scenario in settings.scenarios:
-        other = make_plan(scenario_path(plan.loaded, scenario))
+        file = scenario_path(plan.loaded, scenario)
+        other = plans[file] = plans.get(file) or make_plan(file)
         case = other.resolved(Case(name=scenario.name, accuracy=1.0, speed=scenario.speed))
         windows[scenario.name] = {w.name for w in case.windows}
     for what, criteria in (("objectives", settings.objectives), ("constraints", settings.constraints)):

@@ -41,7 +41,8 @@ class Scenarios:
     def of(cls, plan: StudyPlan, cache: Path) -> Scenarios:
         folder = plan.loaded.path.parent
         scenarios = plan.loaded.study.optimization.scenarios
-        return cls(plan, {s.name: make_plan(folder / s.study) for s in scenarios}, cache)
+        plans = {file: make_plan(file) for file in dict.fromkeys(folder / s.study for s in scenarios)}
+        return cls(plan, {s.name: plans[folder / s.study] for s in scenarios}, cache)
 
     @property
     def settings(self):
