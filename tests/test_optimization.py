@@ -1,7 +1,7 @@
 """Kind `optimization`: the damping of the linear quarter car that minimises the weighted body acceleration on a
 white-velocity road subject to a tire-load-ratio limit, from the exact covariance (a Lyapunov equation, written out
 here) against the tool's optimum; resume after SIGKILL against an uninterrupted run; the case cache on a rerun; a
-Pareto front through the workflow; bad input."""
+Pareto front in the table and the report; bad input."""
 
 from __future__ import annotations
 
@@ -20,7 +20,6 @@ import yaml
 
 from tests.conftest import ROOT
 from tests.test_physics_quarter_car import KS, KT, MS, MU
-from tests.workflow import LOCAL, snakemake
 from vdstudy.schema.errors import InputError
 
 G = 9.81
@@ -220,9 +219,12 @@ def test_a_killed_optimization_resumes_to_the_result_of_an_uninterrupted_run(wri
 
 
 @pytest.mark.slow
-def test_a_pareto_front_of_two_objectives_through_the_workflow(write_yaml, tmp_path):
-    """NSGA-II on comfort against road holding: the report draws the front; every Pareto trial is feasible and no
-    feasible trial dominates it."""
+def test_a_pareto_front_of_two_objectives_in_the_table_and_the_report(write_yaml, tmp_path):
+    """NSGA-II on comfort against road holding: every Pareto trial is feasible and no feasible trial dominates it;
+    the report draws the front and tabulates the margins. (The optimize job of the workflow is the drive rule the
+    identification's workflow test runs; `make run` runs the default optimization study through it.)"""
+    from vdstudy.report.render import render_report
+
     quarter_car(write_yaml)
     road_study(write_yaml, shortest="0.5 m", longest="100 m")
     block = {
@@ -232,10 +234,9 @@ def test_a_pareto_front_of_two_objectives_through_the_workflow(write_yaml, tmp_p
         "population": 6,
         "trials": 12,
     }
-    optimization_study(write_yaml, "study.yaml", **block)  # the file tests.workflow.snakemake runs
-    snakemake(tmp_path, *LOCAL)
-    results = tmp_path / "results/study"
-    table = pd.read_csv(results / "optimization_trials.csv")
+    study = optimization_study(write_yaml, **block)
+    results = tmp_path / "results"
+    table, _ = run_optimization(study, results)
     front = table[table["pareto"]]
     assert len(front) >= 2 and front["feasible"].all()
     feasible = table[table["feasible"]]
@@ -243,7 +244,8 @@ def test_a_pareto_front_of_two_objectives_through_the_workflow(write_yaml, tmp_p
         dominates = (feasible["comfort"] <= point["comfort"]) & (feasible["road holding"] <= point["road holding"])
         dominates &= (feasible["comfort"] < point["comfort"]) | (feasible["road holding"] < point["road holding"])
         assert not dominates.any()
-    html = (results / "report.html").read_text()
+    render_report(study, results, tmp_path / "report.html")
+    html = (tmp_path / "report.html").read_text()
     assert "Pareto front" in html and "<svg" in html and "travel margin" in html
 
 
