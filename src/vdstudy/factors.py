@@ -150,31 +150,36 @@ def design_rows(plan, factors) -> np.ndarray:
     return np.array([[c.scales[f.label] for f in factors] for c in rows]).reshape(len(rows), len(factors)) * nominal
 
 
+def check_group_and_unit(key: str, loaded, item) -> None:
+    """`item` (a factor or a design variable, at `key`) names a parameter group; with a unit, a group of one linear
+    rate, whole, in a unit of that rate."""
+    vehicle = loaded.vehicle
+    groups = {g.name for g in vehicle.parameter_groups}
+    if item.group not in groups:
+        raise InputError(
+            f"{key}.group: {item.group!r} is not a parameter group of {loaded.vehicle_path} (it has {sorted(groups)})"
+        )
+    if item.unit is not None:
+        dimension = rate_dimension(vehicle, item.group)
+        if dimension is None:
+            raise InputError(
+                f"{key}.unit: a value in a unit needs group {item.group!r} to hold linear springs or linear "
+                "dampers of one common rate; give factors (no unit) instead"
+            )
+        if item.part != "whole":
+            raise InputError(f"{key}.unit: one side of a law ({item.part}) is scaled by a factor, not a rate")
+        try:
+            unit_scale(item.unit, dimension)
+        except UnitError as exc:
+            raise InputError(f"{key}.unit: {exc}") from None
+
+
 def check_factors(path: Path, loaded, factors, block: str) -> None:
     """Factors name parameter groups (with a unit: groups of one linear rate, in a unit of that rate); a normal
     factor is zero or negative with a probability below 1e-6."""
-    vehicle = loaded.vehicle
-    groups = {g.name for g in vehicle.parameter_groups}
     for k, factor in enumerate(factors):
         key = f"{path}: {block}.factors[{k}]"
-        if factor.group not in groups:
-            raise InputError(
-                f"{key}.group: {factor.group!r} is not a parameter group of {loaded.vehicle_path} "
-                f"(it has {sorted(groups)})"
-            )
-        if factor.unit is not None:
-            dimension = rate_dimension(vehicle, factor.group)
-            if dimension is None:
-                raise InputError(
-                    f"{key}.unit: a value in a unit needs group {factor.group!r} to hold linear springs or linear "
-                    "dampers of one common rate; give factors (no unit) instead"
-                )
-            if factor.part != "whole":
-                raise InputError(f"{key}.unit: one side of a law ({factor.part}) is scaled by a factor, not a rate")
-            try:
-                unit_scale(factor.unit, dimension)
-            except UnitError as exc:
-                raise InputError(f"{key}.unit: {exc}") from None
+        check_group_and_unit(key, loaded, factor)
         if factor.distribution == "normal" and factor.mean <= NORMAL_SIGMAS * factor.std:
             raise InputError(
                 f"{key}: a normal {factor.label} of mean {factor.mean:g} and std {factor.std:g} is zero or negative "

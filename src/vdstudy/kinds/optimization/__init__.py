@@ -11,11 +11,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vdstudy.factors import EXTREMES, nominal_value, rate_dimension
+from vdstudy.factors import EXTREMES, check_group_and_unit, nominal_value
 from vdstudy.kinds.optimization.settings import Optimization
 from vdstudy.registry import Driver, StudyKind
 from vdstudy.schema.errors import InputError
-from vdstudy.units import UnitError, in_unit, unit_scale
+from vdstudy.units import UnitError, in_unit
 
 BLOCK = "optimization"
 OUTPUTS = (
@@ -92,29 +92,10 @@ def _load(file: Path):
 
 
 def _check_variables(path: Path, loaded, variables) -> None:
-    vehicle = loaded.vehicle
-    groups = {g.name for g in vehicle.parameter_groups}
     for k, variable in enumerate(variables):
         key = f"{path}: {BLOCK}.variables[{k}]"
-        if variable.group not in groups:
-            raise InputError(
-                f"{key}.group: {variable.group!r} is not a parameter group of {loaded.vehicle_path} "
-                f"(it has {sorted(groups)})"
-            )
-        if variable.unit is not None:
-            dimension = rate_dimension(vehicle, variable.group)
-            if dimension is None:
-                raise InputError(
-                    f"{key}.unit: a value in a unit needs group {variable.group!r} to hold linear springs or linear "
-                    "dampers of one common rate; give factors (no unit) instead"
-                )
-            if variable.part != "whole":
-                raise InputError(f"{key}.unit: one side of a law ({variable.part}) is scaled by a factor, not a rate")
-            try:
-                unit_scale(variable.unit, dimension)
-            except UnitError as exc:
-                raise InputError(f"{key}.unit: {exc}") from None
-        if variable.low / nominal_value(variable, vehicle) <= 0:
+        check_group_and_unit(key, loaded, variable)
+        if variable.low / nominal_value(variable, loaded.vehicle) <= 0:
             unit = f" {variable.unit}" if variable.unit else ""
             raise InputError(
                 f"{key}.low: {variable.low:g}{unit} makes the laws of group {variable.group!r} zero or negative "

@@ -48,7 +48,7 @@ def optimize(study: Path, results: Path, workers: int) -> None:
     settings = plan.loaded.study.optimization
     folder = results / "optimization"
     scenarios = Scenarios.of(plan, folder / "cases")
-    judge = Judge(plan, scenarios)
+    judge = Judge(plan)
     run = {"cases": 0, "simulated": 0, "simulation_wall_s": 0.0, "resumed": 0}
     with ProcessPoolExecutor(workers) as pool:
         baseline = judge.judge(scenarios.evaluate([baseline_design(plan)], pool)[0], run)
@@ -108,8 +108,8 @@ class Judge:
     """A design's objectives, constraints and feasibility from its evaluation; the constraints' limits are put in
     their outputs' units at the first complete evaluation (a limit in the wrong unit stops the run there)."""
 
-    def __init__(self, plan, scenarios: Scenarios):
-        self.plan, self.scenarios = plan, scenarios
+    def __init__(self, plan):
+        self.plan = plan
         self.settings = plan.loaded.study.optimization
         self.units: dict[str, str] = {}
         self.limits: list[float] | None = None
