@@ -146,22 +146,25 @@ def _excitation_words(excitation) -> str:
     return words
 
 
-def scenario_facts(plan: StudyPlan) -> list[dict]:
-    """Per scenario: its study file, excitation in words, speed [km/h] and solver."""
-    facts = []
+def scenario_facts(plan: StudyPlan) -> tuple[list[dict], list[dict]]:
+    """(per scenario: its study file, speed [km/h], weight; per study file, once however many scenarios share it:
+    its variant, excitation in words and solver)."""
+    scenarios, studies = [], {}
     for scenario in plan.loaded.study.optimization.scenarios:
-        study = load_study(plan.loaded.path.parent / scenario.study).study
+        study = studies.get(scenario.study) or load_study(plan.loaded.path.parent / scenario.study).study
+        studies[scenario.study] = study
         speed = scenario.speed or study.speed
-        facts.append(
-            {
-                "scenario": scenario,
-                "excitation": _excitation_words(study.excitation),
-                "speed_km_per_h": speed * 3.6 if speed else None,
-                "solver": study.solver.model_dump(),
-                "variant": study.variant,
-            }
-        )
-    return facts
+        scenarios.append({"scenario": scenario, "speed_km_per_h": speed * 3.6 if speed else None})
+    files = [
+        {
+            "file": file,
+            "variant": study.variant,
+            "excitation": _excitation_words(study.excitation),
+            "solver": study.solver.model_dump(),
+        }
+        for file, study in studies.items()
+    ]
+    return scenarios, files
 
 
 def optimization_sections(plan: StudyPlan, results: Results) -> dict:
@@ -181,7 +184,7 @@ def optimization_sections(plan: StudyPlan, results: Results) -> dict:
         "pareto": pareto.to_dict("records") if len(settings.objectives) > 1 else [],
         "failed": table[table["state"] == "failed"][["trial", "reason"]].to_dict("records"),
         "trials": table.to_dict("records"),
-        "scenarios": scenario_facts(plan),
+        **dict(zip(("scenarios", "scenario_studies"), scenario_facts(plan), strict=True)),
         "chosen": chosen,
         "pareto_figure": None,
         "convergence_figure": inline_svg(convergence_figure(table, settings)) if summary["best"] else None,
