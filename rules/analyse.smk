@@ -8,15 +8,15 @@ rule extremes:
         metrics="results/{study}/metrics.csv",
     log:
         "logs/extremes/{study}.log",
-    benchmark:
-        "benchmarks/extremes/{study}.tsv"
     params:
         study=get_study_file,
         results=lambda wildcards: f"results/{wildcards.study}",
     run:
-        shell(
-            "{PYTHON:q} -m vdstudy extremes --study {params.study:q} --results {params.results:q} "
-            "--out {output.extremes:q} --metrics {output.metrics:q} 2> {log:q}"
+        command_in_worker(
+            workflow.cores,
+            ["extremes", "--study", params.study, "--results", params.results]
+            + ["--out", output.extremes, "--metrics", output.metrics],
+            log[0],
         )
 
 
@@ -30,15 +30,15 @@ rule analyse:
         "results/{study}/{analysis}.csv",
     log:
         "logs/analyse/{study}/{analysis}.log",
-    benchmark:
-        "benchmarks/analyse/{study}/{analysis}.tsv"
     wildcard_constraints:
         analysis="|".join(ANALYSIS_NAMES) or "no_analysis",
     params:
         study=get_study_file,
         results=lambda wildcards: f"results/{wildcards.study}",
     run:
-        shell(
-            "{PYTHON:q} -m vdstudy analyse --study {params.study:q} --results {params.results:q} "
-            "--only {wildcards.analysis:q} 2> {log:q}"
+        command_in_worker(
+            workflow.cores,
+            ["analyse", "--study", params.study, "--results", params.results]
+            + ["--only", wildcards.analysis],
+            log[0],
         )

@@ -5,7 +5,7 @@ from pathlib import Path
 from vdstudy.plan import make_plan
 from vdstudy.registry import registry, study_kind
 from vdstudy.schema.errors import InputError
-from vdstudy.workers import simulate_in_worker
+from vdstudy.workers import command_in_worker, simulate_in_worker
 
 PYTHON = sys.executable
 

@@ -21,15 +21,23 @@ rule report:
         summary="results/{study}/summary.json",
     log:
         "logs/report/{study}.log",
-    benchmark:
-        "benchmarks/report/{study}.tsv"
     params:
         study=get_study_file,
         results=lambda wildcards: f"results/{wildcards.study}",
     run:
-        shell(
-            "{PYTHON:q} -m vdstudy report --study {params.study:q} --results {params.results:q} "
-            "--out {output.html:q} --pdf {output.pdf:q} --summary {output.summary:q} 2> {log:q}"
+        command_in_worker(
+            workflow.cores,
+            [
+                "report",
+                "--study",
+                params.study,
+                "--results",
+                params.results,
+                "--out",
+                output.html,
+            ]
+            + ["--pdf", output.pdf, "--summary", output.summary],
+            log[0],
         )
 
 
@@ -47,6 +55,8 @@ rule index:
     params:
         studies=list(PLANS),
     run:
-        shell(
-            "{PYTHON:q} -m vdstudy index --results results --out {output:q} {params.studies:q} 2> {log:q}"
+        command_in_worker(
+            workflow.cores,
+            ["index", "--results", "results", "--out", output[0], *params.studies],
+            log[0],
         )

@@ -4,6 +4,7 @@ file changes, a worker that dies fails its job and not the next one."""
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -108,3 +109,22 @@ def test_the_workers_of_a_killed_run_exit(study, tmp_path):
     owner.wait()
     gone, alive = psutil.wait_procs(pool, timeout=5 * workers.OWNER_CHECK_S + 5)
     assert not alive, f"workers left behind: {[p.pid for p in alive]}"
+
+
+def test_a_command_in_a_worker_fails_its_job_with_its_status_and_its_message_in_the_log(tmp_path):
+    log = tmp_path / "check.log"
+    with pytest.raises(RuntimeError, match=r"vdstudy check .*missing\.yaml exited with status 2 \(see .*check\.log\)"):
+        workers.command_in_worker(1, ["check", str(tmp_path / "missing.yaml")], str(log))
+    text = log.read_text()
+    assert "error:" in text and "missing.yaml" in text
+    assert workers.job_wall_time(log) > 0.0
+
+
+def test_a_jobs_log_takes_the_c_libraries_error_output_too(tmp_path, capfd):
+    log = tmp_path / "job.log"
+    with workers._stderr_to(str(log)):
+        print("from python", file=sys.stderr)
+        os.write(2, b"from a C library\n")
+    os.write(2, b"after the job\n")
+    assert log.read_text() == "from python\nfrom a C library\n"
+    assert "after the job" in capfd.readouterr().err

@@ -11,7 +11,7 @@ from vdstudy.schema.errors import InputError
 
 
 def _simulate(args) -> int:
-    from vdstudy.workers import simulate_files
+    from vdstudy.case_job import simulate_files
 
     simulate_files(args.study, args.case, args.parquet, args.record)
     return 0

@@ -1,12 +1,14 @@
-"""Warm worker processes for the simulate jobs of one Snakemake run.
+"""Warm worker processes for the jobs of one Snakemake run.
 
-A fresh `python -m vdstudy simulate` process spends about a second importing pydrake, pandas, pint and scipy
-and reading the study before its case starts, longer than many cases simulate. Under the local profile the
-rules' `run:` blocks execute in threads of the Snakemake process (`force-use-threads`), so a simulate job hands
-its case to a pool of worker processes started once per run, one per core: each worker imports once, keeps the
-plans it has read while their files are unchanged, and exits when the process that started it is gone. A job's
-inputs, outputs, log, fingerprint and rerun behaviour are those of the process it replaces; a worker that dies
-fails its job as a crashed process did, and the next job starts a new pool.
+A fresh `python -m vdstudy ...` process spends one to three seconds importing pydrake, pandas, pint, scipy,
+matplotlib and WeasyPrint and reading the study before its work starts: longer than many cases simulate and than
+most studies' tables take. Under the local profile the rules' `run:` blocks execute in threads of the Snakemake
+process (`force-use-threads`), so a simulate job hands its case, and an extremes, analyse, report or index job its
+command line, to a pool of worker processes started once per run, one per core: each worker imports once, keeps
+the plans it has read while their files are unchanged, and exits when the process that started it is gone. A
+job's inputs, outputs, log, fingerprint and rerun behaviour are those of the process it replaces (the job's error
+output, Python's and the C libraries' alike, goes to its log); a worker that dies fails its job as a crashed
+process did, and the next job starts a new pool.
 """
 
 from __future__ import annotations
@@ -19,64 +21,52 @@ import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import redirect_stderr
+from contextlib import contextmanager, redirect_stderr
 from pathlib import Path
 
 TASKS_PER_WORKER = 500  # a worker is replaced after this many cases, so nothing it accumulates grows unbounded
 OWNER_CHECK_S = 1.0  # [s] how often a worker checks that the process that started it is alive
-JOB_WALL_TIME = "job wall time [s]: "  # the last line of a simulate job's log
+JOB_WALL_TIME = "job wall time [s]: "  # the last line of a job's log
 
 _lock = threading.Lock()
 _pool: ProcessPoolExecutor | None = None
-_plans: dict[str, tuple[tuple, object]] = {}  # in a worker: study path → (file stamps, plan)
 
 
-def simulate_files(study: str, case: str, parquet: str, record: str) -> None:
-    """Run one case of a study and write its histories and record, or its failure, as the `simulate` command."""
-    import pandas as pd
-
-    from vdstudy.simulate import run_case, write_case
-
-    plan = _plan(study)
+@contextmanager
+def _stderr_to(log: str):
+    """Python's and the C libraries' error output (file descriptor 2) go to the file `log` meanwhile."""
+    sys.stderr.flush()
+    saved = os.dup(2)
     try:
-        histories, result = run_case(plan, plan.case(case))
-    except (ArithmeticError, RuntimeError) as exc:
-        # A numerical failure is a result too: recorded as failed with its reason, never as valid data. Drake's
-        # errors, StaticEquilibriumError and IntegrationError (NaN or infinite state) are RuntimeErrors.
-        traceback.print_exc()
-        result = {"study": plan.name, "case": {"name": case}, "status": "failed", "reason": str(exc)}
-        histories = pd.DataFrame({"time_s": []})
-        print(f"case {case} of {plan.name} FAILED: {exc}", file=sys.stderr)
-    if result["status"] == "implausible":
-        print(f"case {case} of {plan.name} is IMPLAUSIBLE: {result['reason']}", file=sys.stderr)
-    write_case(histories, result, Path(parquet), Path(record))
-
-
-def _stamps(paths) -> tuple:
-    return tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in paths)
-
-
-def _plan(study: str):
-    """The plan of `study`, read again only when one of its files changed."""
-    from vdstudy.plan import make_plan
-
-    cached = _plans.get(study)
-    if cached is not None:
-        stamps, plan = cached
-        try:
-            if _stamps(plan.loaded.input_files()) == stamps:
-                return plan
-        except OSError:
-            pass  # a file went away: read the study again, which reports it
-    plan = make_plan(study)
-    _plans[study] = (_stamps(plan.loaded.input_files()), plan)
-    return plan
+        with open(log, "w", buffering=1) as stream:  # line by line, in order with what C writes to the file
+            os.dup2(stream.fileno(), 2)
+            with redirect_stderr(stream):
+                yield
+            sys.stderr.flush()
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
 
 
 def _job(study: str, case: str, parquet: str, record: str, log: str) -> None:
     """A simulate job inside a worker: its error output goes to the job's log, as the command's did."""
-    with open(log, "w") as stream, redirect_stderr(stream):
+    from vdstudy.case_job import simulate_files
+
+    with _stderr_to(log):
         simulate_files(study, case, parquet, record)
+
+
+def _command(argv: list[str], log: str) -> int:
+    """`python -m vdstudy <argv>` inside a worker: its exit status, its error output (and the traceback of an
+    error it did not expect, status 1) in the job's log."""
+    from vdstudy.cli import main
+
+    with _stderr_to(log):
+        try:
+            return main(argv)
+        except Exception:
+            traceback.print_exc()
+            return 1
 
 
 def _watch_owner(owner: int) -> None:
@@ -107,32 +97,45 @@ def _executor(workers: int) -> ProcessPoolExecutor:
         return _pool
 
 
-def simulate_in_worker(workers: int, study: str, case: str, parquet: str, record: str, log: str) -> None:
-    """Run a simulate job in the run's pool of `workers` processes and wait for it, then add its wall time to its
-    log (`job_wall_time`); raise if its worker died while it ran (a pool found broken before, by a worker that died
-    idle, is started again)."""
+def _in_pool(workers: int, what: str, log: str, function, *args):
+    """`function(*args)` in the run's pool of `workers` processes, waited for; then its wall time is added to the
+    job's `log` (`job_wall_time`). Raise if its worker died while it ran (a pool found broken before, by a worker
+    that died idle, is started again)."""
     start = time.perf_counter()
     for _ in range(2):
         pool = _executor(workers)
         try:
-            future = pool.submit(_job, study, case, parquet, record, log)
+            future = pool.submit(function, *args)
         except BrokenProcessPool:
             _discard(pool)
             continue
         try:
-            future.result()
-            with open(log, "a") as stream:
-                stream.write(f"{JOB_WALL_TIME}{time.perf_counter() - start:.4f}\n")
-            return
+            result = future.result()
         except BrokenProcessPool as exc:
             _discard(pool)
-            raise RuntimeError(f"the worker process running case {case} of {study} died (see {log})") from exc
-    raise RuntimeError(f"no worker process could start for case {case} of {study}")
+            raise RuntimeError(f"the worker process running {what} died (see {log})") from exc
+        with open(log, "a") as stream:
+            stream.write(f"{JOB_WALL_TIME}{time.perf_counter() - start:.4f}\n")
+        return result
+    raise RuntimeError(f"no worker process could start for {what}")
+
+
+def simulate_in_worker(workers: int, study: str, case: str, parquet: str, record: str, log: str) -> None:
+    """Run a simulate job (case `case` of the study file `study`) in the run's worker pool."""
+    _in_pool(workers, f"case {case} of {study}", log, _job, study, case, parquet, record, log)
+
+
+def command_in_worker(workers: int, argv: list[str], log: str) -> None:
+    """Run `python -m vdstudy <argv>` (extremes, analyse, report, index) in the run's worker pool; raise, naming
+    the log, if it exits with a status other than 0, as a failed shell command fails its job."""
+    status = _in_pool(workers, f"vdstudy {argv[0]}", log, _command, list(argv), log)
+    if status != 0:
+        raise RuntimeError(f"vdstudy {' '.join(argv)} exited with status {status} (see {log})")
 
 
 def job_wall_time(log: Path) -> float:
-    """Wall time [s] of the simulate job whose log is `log`: from handing its case to a worker to having its
-    files, as seen by the thread of Snakemake that runs the job."""
+    """Wall time [s] of the job whose log is `log`: from handing its work to a worker to having its files, as
+    seen by the thread of Snakemake that runs the job."""
     last = log.read_text().rstrip().rsplit("\n", 1)[-1]
     if not last.startswith(JOB_WALL_TIME):
         raise ValueError(f"{log}: no job wall time on its last line")
