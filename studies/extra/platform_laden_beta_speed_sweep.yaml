@@ -8,7 +8,7 @@ description: >
   Full-factorial grid: beta of every vertical damper 17.5 ... 192.5 kN s/m by 17.5, speed 40 ... 120 km/h by 10;
   the rational beta is read off by the stated rule.
 kind: sweep
-vehicle: ../vehicles/container_platform_18-9945.yaml
+vehicle: ../../vehicles/container_platform_18-9945.yaml
 variant: laden
 excitation: {kind: random_track, psd: fra, profile_class: 6, seed: 2017, length: 200 m, fade_in: 30 m}
 channels: [wheel_force_1_left, wheel_force_1_right, wheel_force_2_left, wheel_force_2_right,
