@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import json
 import re
@@ -13,6 +14,7 @@ import pytest
 
 from vdstudy.analysis.extremes import COLUMNS
 from vdstudy.plan import make_plan
+from vdstudy.report.pdf import figures_as_images
 from vdstudy.report.render import read_results, render_report
 from vdstudy.report.tables import agreement, obstacle_label, paper_layout, read_reference
 
@@ -210,6 +212,16 @@ def test_report_is_self_contained_with_inline_figure(tmp_path, study):
     assert "<!-- 2nd obst. -->" in html and "<!-- time [s] -->" in html  # labels drawn as paths carry comments
     assert "<!-- deflection [mm] -->" in html and "<!-- displacement [mm] -->" in html
     assert "counter(section)" in html  # the stylesheet is inlined
+
+
+def test_the_pdf_gets_each_inline_figure_as_the_same_svg_image(tmp_path, study):
+    html = _render(tmp_path, study)
+    figures = re.findall(r"<svg\b.*?</svg>", html, flags=re.DOTALL)
+    converted = figures_as_images(html)
+    images = re.findall(r'<img class="svg" alt="" src="data:image/svg\+xml;base64,([A-Za-z0-9+/=]+)">', converted)
+    assert figures and [base64.b64decode(i).decode() for i in images] == figures
+    assert "<svg" not in converted
+    assert re.sub(r"<svg\b.*?</svg>", "", html, flags=re.DOTALL) == re.sub(r"<img class=\"svg\"[^>]*>", "", converted)
 
 
 def test_rerendering_gives_identical_bytes(tmp_path, study):
