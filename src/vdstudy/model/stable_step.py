@@ -27,8 +27,11 @@ STABILITY_POLYNOMIALS = {
     "runge_kutta5": (1.0, 1.0, 1 / 2, 1 / 6, 1 / 24, 1 / 120, 1 / 600),
 }
 # The cap is this share of the bound: the contact stiffness rises with the load (Hertz: the frequency with F^(1/6),
-# 9 % at K_dv = 0.7), and at the bound itself the mode neither grows nor decays.
-STABILITY_MARGIN = 0.75
+# 9 % at K_dv = 0.7, 17 % at K_dv = 1.6), and at the bound itself the mode neither grows nor decays. On the empty
+# platform's sweep 0.85 takes 12 % fewer steps than 0.75, none rejected, and its extremes are as close to a reference
+# run (RK5, accuracy 1e-9) as before, within the study's stated bound: at 120 km/h, beta 17.5 and 192.5 kN s/m,
+# 0.037 → 0.019 kN and 0.037 → 0.020 kN (bounds 0.052 and 0.081 kN).
+STABILITY_MARGIN = 0.85
 _RADII = np.linspace(1e-3, 8.0, 8000)  # |hλ| searched for the first |R| > 1 (every bound above lies below 8)
 
 
