@@ -92,15 +92,19 @@ def test_velocity_rows_are_the_derivatives_of_the_deflections(write_yaml):
 
 
 def test_the_spherical_joints_angle_rates_are_drakes():
-    """The analytic map from angular velocity to roll-pitch-yaw rates against Drake's, at large angles."""
+    """A joint coordinate's rate row on a spherical joint (roll-pitch-yaw rates from the angular velocity, compiled
+    kernel) against Drake's map from v to q̇, at large angles."""
     vehicle = load_vehicle(ROOT / "vehicles/skoda_21tr.yaml")
     model = build_plant(vehicle)
     kinematics = ExactKinematics(element_measures(vehicle, model), model)
+    assert kinematics._spherical_q.size  # the file has joint springs on spherical joints
     context = model.plant.CreateDefaultContext()
     rng = np.random.default_rng(11)
     for _ in range(5):
         q = rng.normal(scale=0.5, size=model.plant.num_positions())
         model.plant.SetPositions(context, q)
         drake = model.plant.MakeVelocityToQDotMap(context).toarray()
-        assert kinematics._points.velocity_to_qdot(q) == pytest.approx(drake, abs=1e-12)
-        assert not np.allclose(drake, np.eye(*drake.shape))  # the spherical joint's block is not the identity
+        _, rows = kinematics.values_and_rows(q)
+        expected = drake[kinematics._coordinate_q]
+        assert rows[kinematics._coordinate_element] == pytest.approx(expected, abs=1e-12)
+        assert not np.allclose(expected, np.eye(*drake.shape)[kinematics._coordinate_q])  # not the identity's

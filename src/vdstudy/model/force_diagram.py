@@ -28,6 +28,7 @@ from pydrake.systems.primitives import (
 )
 from scipy.sparse import csc_matrix
 
+from vdstudy.model.exact_kernel import generalized_forces_and_rates
 from vdstudy.model.forces import ElementForces
 from vdstudy.model.kinematics import LinearizedKinematics
 from vdstudy.model.network import Network
@@ -146,10 +147,7 @@ class ExactForces(LeafSystem):
 
     def _calc(self, context, output: BasicVector):
         w = self._input.Eval(context)
-        forces, plant_size = self._forces, self._nq + self._nv
-        arguments, minus_rows_v_transposed = forces.kinematics.evaluate(w[:plant_size])
-        nz, nt = forces.internal_size, forces.tire_index.size
-        road = w[plant_size + nz : -2] if forces.road_input is not None else np.zeros(2 * nt)
-        e = np.concatenate([arguments, w[plant_size : plant_size + nz], road, w[-2:-1]])
-        y = forces.network.evaluate(e)
-        output.SetFromVector(np.concatenate([minus_rows_v_transposed @ y[: forces.size], y[forces.size :]]))
+        forces = self._forces
+        s, rows = forces.kinematics.values_and_rows(w[: self._nq])
+        sizes = forces.internal_size, forces.tire_index.size, forces.road_input is not None
+        output.SetFromVector(generalized_forces_and_rates(w, s, rows, *sizes, *forces.network.compiled))

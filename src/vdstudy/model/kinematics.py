@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
+from vdstudy.model.exact_kernel import element_arguments
 from vdstudy.model.plant import PlantModel
 from vdstudy.schema.elements import AppliedLoad, Attachment, JointSpring, TireContact
 from vdstudy.schema.vehicle import WORLD, Vehicle
@@ -83,14 +84,6 @@ def element_measures(vehicle: Vehicle, model: PlantModel) -> list[Measure]:
     return measures
 
 
-def rpy_rates_per_angular_velocity(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """The 3 × 3 map from the angular velocity w_FM (expressed in F) of a spherical joint's child frame M to the
-    rates of its roll-pitch-yaw angles (R_FM = R_z(yaw) R_y(pitch) R_x(roll), Drake's BallRpyJoint)."""
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    tp, cp = np.tan(pitch), np.cos(pitch)
-    return np.array([[cy / cp, sy / cp, 0.0], [-sy, cy, 0.0], [cy * tp, sy * tp, 1.0]])
-
-
 class _PointKinematics:
     """World positions and translational velocity Jacobians of a fixed set of body points, at any q."""
 
@@ -101,32 +94,32 @@ class _PointKinematics:
         self._nv = plant.num_velocities()
         world_points = [i for i, p in enumerate(points) if p.body == WORLD]
         self._world_positions = np.array([points[i].point for i in world_points], dtype=float).reshape(-1, 3).T
-        self._world_jacobians = np.zeros((len(world_points), 3, self._nv))
-        self._spherical = [  # (first q index, first v index) of each spherical (BallRpy) joint
+        self.spherical = [  # (first q index, first v index) of each spherical (BallRpy) joint
             (joint.position_start(), joint.velocity_start())
             for joint in (plant.get_joint(index) for index in plant.GetJointIndices())
             if joint.type_name() == "ball_rpy"
         ]
-        self._per_body, stacked = [], list(world_points)  # the points in the order evaluate stacks them
+        self._per_body = []  # (frame, body-frame positions 3 × k, the k points' indices)
         for body in dict.fromkeys(p.body for p in points if p.body != WORLD):
-            index = [i for i, p in enumerate(points) if p.body == body]
+            index = np.array([i for i, p in enumerate(points) if p.body == body], dtype=int)
             p_BoP_B = np.column_stack([np.asarray(points[i].point) - model.origin(body) for i in index])
-            self._per_body.append((model.frame(body), p_BoP_B))
-            stacked += index
-        self._order = np.argsort(np.array(stacked, dtype=int))  # stacked → the points' own order
+            self._per_body.append((model.frame(body), p_BoP_B, index))
+        self._positions = np.zeros((3, len(points)))
+        self._positions[:, world_points] = self._world_positions
+        self._jacobians = np.zeros((len(points), 3, self._nv))  # a world point's stays zero
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(positions 3 × m [m], Jacobians m × 3 × nv) at joint coordinates q."""
-        plant, world = self._model.plant, self._model.plant.world_frame()
-        plant.SetPositions(self._context, q)
-        positions, jacobians = [self._world_positions], [self._world_jacobians]
-        for frame, p_BoP_B in self._per_body:
-            positions.append(plant.CalcPointsPositions(self._context, frame, p_BoP_B, world))
+        """(positions 3 × m [m], Jacobians m × 3 × nv) at joint coordinates q: arrays this object fills again at its
+        next call."""
+        plant, world, context = self._model.plant, self._model.plant.world_frame(), self._context
+        plant.SetPositions(context, q)
+        for frame, p_BoP_B, index in self._per_body:
+            self._positions[:, index] = plant.CalcPointsPositions(context, frame, p_BoP_B, world)
             jacobian = plant.CalcJacobianTranslationalVelocity(
-                self._context, JacobianWrtVariable.kV, frame, p_BoP_B, world, world
+                context, JacobianWrtVariable.kV, frame, p_BoP_B, world, world
             )
-            jacobians.append(jacobian.reshape(p_BoP_B.shape[1], 3, self._nv))
-        return np.hstack(positions)[:, self._order], np.concatenate(jacobians)[self._order]
+            self._jacobians[index] = jacobian.reshape(index.size, 3, self._nv)
+        return self._positions, self._jacobians
 
     def angular_jacobian(self, q: np.ndarray, body: str) -> np.ndarray:
         """Jacobian of the body's angular velocity with respect to v (3 × nv) at q."""
@@ -136,26 +129,18 @@ class _PointKinematics:
             self._context, JacobianWrtVariable.kV, self._model.frame(body), world, world
         )
 
-    def velocity_to_qdot(self, q: np.ndarray) -> np.ndarray:
-        """N(q) with q̇ = N(q) v (nq × nv): the identity except for the spherical joints' blocks."""
-        velocity_to_qdot = np.eye(self._model.plant.num_positions(), self._nv)
-        for position, velocity in self._spherical:
-            block = rpy_rates_per_angular_velocity(*q[position : position + 3])
-            velocity_to_qdot[position : position + 3, velocity : velocity + 3] = block
-        return velocity_to_qdot
-
     def evaluate_q_rates(self, q: np.ndarray) -> np.ndarray:
         """Jacobians with respect to q̇ (m × 3 × nq) at q."""
         plant, world = self._model.plant, self._model.plant.world_frame()
         plant.SetPositions(self._context, q)
         nq = plant.num_positions()
-        jacobians = [np.zeros((self._world_positions.shape[1], 3, nq))]
-        for frame, p_BoP_B in self._per_body:
+        jacobians = np.zeros((self._jacobians.shape[0], 3, nq))
+        for frame, p_BoP_B, index in self._per_body:
             jacobian = plant.CalcJacobianTranslationalVelocity(
                 self._context, JacobianWrtVariable.kQDot, frame, p_BoP_B, world, world
             )
-            jacobians.append(jacobian.reshape(p_BoP_B.shape[1], 3, nq))
-        return np.concatenate(jacobians)[self._order]
+            jacobians[index] = jacobian.reshape(index.size, 3, nq)
+        return jacobians
 
 
 class ExactKinematics:
@@ -180,8 +165,8 @@ class ExactKinematics:
         ]
         # one array per column of each kind, so that every kind is assembled in a few vectorized operations
         self._pair_element, self._pair_a, self._pair_b = (np.array([p[i] for p in pairs], dtype=int) for i in range(3))
-        self._pair_direction = np.array([p[3] if p[3] is not None else (np.nan,) * 3 for p in pairs]).reshape(-1, 3).T
-        self._pair_along_line = np.isnan(self._pair_direction[0])
+        directions = [p[3] if p[3] is not None else (np.nan,) * 3 for p in pairs]
+        self._pair_direction = np.ascontiguousarray(np.array(directions, dtype=float).reshape(-1, 3).T)
         self._tire_element, self._tire_center = (np.array([t[i] for t in tires], dtype=int) for i in range(2))
         self._free_radius = np.array([t[2] for t in tires], dtype=float)
         self._coordinate_element, self._coordinate_q, self._coordinate_v = (
@@ -189,38 +174,38 @@ class ExactKinematics:
         )
         self._points = _PointKinematics(model, points)
         self._nq, self._nv = nq, nv
-        self._coordinate_rates_need_map = bool(coordinates) and not model.plant.IsVelocityEqualToQDot()
-        design, _ = self._points.evaluate(np.zeros(nq))
-        self._design_lengths = self._pair_lengths(design)
-
-    def _pair_spans(self, positions) -> tuple[np.ndarray, np.ndarray]:
-        """(spans b − a, their unit directions: the element's own or along the span), 3 × pairs."""
-        span = positions[:, self._pair_b] - positions[:, self._pair_a]
-        along = span / np.maximum(np.linalg.norm(span, axis=0), 1e-300)
-        return span, np.where(self._pair_along_line, along, self._pair_direction)
-
-    def _pair_lengths(self, positions) -> np.ndarray:
-        span, direction = self._pair_spans(positions)
-        return np.einsum("ip,ip->p", direction, span)
+        need_map = bool(coordinates) and not model.plant.IsVelocityEqualToQDot()
+        # a coordinate's rate on a spherical joint is a row of its roll-pitch-yaw map (q index = v index there)
+        self._spherical_q = np.array([q for q, _ in self._points.spherical] if need_map else [], dtype=int)
+        self._no_spherical = np.zeros(0, dtype=int)  # for the rows w.r.t. q̇
+        self._design_lengths = np.zeros(len(pairs))
+        design, jacobians = self._points.evaluate(np.zeros(nq))
+        lengths, _ = self._assemble(design, jacobians, np.zeros(nq), velocity_rows=False)
+        self._design_lengths = lengths[self._pair_element]  # the length (or position along a direction) at q = 0
 
     def _assemble(self, positions, jacobians, q, velocity_rows: bool) -> tuple[np.ndarray, np.ndarray]:
-        """Arguments and their rows from point positions and Jacobians (w.r.t. v, or w.r.t. q̇)."""
-        s = np.zeros(self.size)
-        rows = np.zeros((self.size, jacobians.shape[2]))
-        span, direction = self._pair_spans(positions)
-        s[self._pair_element] = np.einsum("ip,ip->p", direction, span) - self._design_lengths
-        relative = jacobians[self._pair_b] - jacobians[self._pair_a]  # pairs × 3 × columns
-        rows[self._pair_element] = np.einsum("ip,pic->pc", direction, relative)
-        s[self._tire_element] = self._free_radius - positions[2, self._tire_center]
-        rows[self._tire_element] = -jacobians[self._tire_center, 2]
+        """Arguments and their rows from point positions and Jacobians (w.r.t. v, or w.r.t. q̇), by the compiled
+        kernel (vdstudy.model.exact_kernel); the loads' rows here."""
+        s, rows = element_arguments(
+            positions,
+            jacobians,
+            q,
+            self.size,
+            self._pair_element,
+            self._pair_a,
+            self._pair_b,
+            self._pair_direction,
+            self._design_lengths,
+            self._tire_element,
+            self._tire_center,
+            self._free_radius,
+            self._coordinate_element,
+            self._coordinate_q,
+            self._coordinate_v if velocity_rows else self._coordinate_q,
+            self._spherical_q if velocity_rows else self._no_spherical,
+        )
         for k, ip, body, force, moment in self._loads if velocity_rows else ():  # no argument: zero q rows
             rows[k] = -(force @ jacobians[ip] + moment @ self._points.angular_jacobian(q, body))
-        s[self._coordinate_element] = q[self._coordinate_q]
-        if self._coordinate_rates_need_map and velocity_rows:
-            rows[self._coordinate_element] = self._points.velocity_to_qdot(q)[self._coordinate_q]  # ṡ = N_i(q) v
-        else:
-            columns = self._coordinate_v if velocity_rows else self._coordinate_q
-            rows[self._coordinate_element, columns] = 1.0
         return s, rows
 
     def values_and_rows(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -133,17 +133,33 @@ class Network:
 
     def evaluate(self, e: np.ndarray) -> np.ndarray:
         """Outputs y for inputs e of shape (input_size,) or (input_size, samples)."""
-        if e.ndim == 1:
-            stack = e
-            for weights, offset in self.layers:
-                stack = np.concatenate([stack, np.maximum(weights @ stack + offset, 0.0)])
-            return self.output_weights @ stack + self.output_offset
+        if e.ndim == 1:  # one evaluation, compiled: the exact-kinematics force path makes one per derivative
+            from vdstudy.model.exact_kernel import network_outputs
+
+            return network_outputs(np.asarray(e, dtype=float), *self.compiled)
         # many samples: sparse weights (a ramp reads a few inputs), split by the layer they read, no stacking
         blocks = [e]
         for layer, (_, offset) in zip(self._sparse_blocks[:-1], self.layers, strict=True):
             blocks.append(np.maximum(sum(w @ b for w, b in zip(layer, blocks, strict=False)) + offset[:, None], 0.0))
         output = sum(w @ b for w, b in zip(self._sparse_blocks[-1], blocks, strict=True))
         return output + self.output_offset[:, None]
+
+    @cached_property
+    def compiled(self) -> tuple[np.ndarray, ...]:
+        """The arguments of vdstudy.model.exact_kernel.network_outputs after the inputs: every layer's rows and then
+        the outputs' as one CSR matrix over the stack [e; h_1 … h_L], with each part's first row and the offsets."""
+        matrices = [weights for weights, _ in self.layers] + [self.output_weights]
+        width = self.input_size + sum(offset.size for _, offset in self.layers)
+        stacked = csr_matrix(np.vstack([np.pad(m, ((0, 0), (0, width - m.shape[1]))) for m in matrices]))
+        parts = np.concatenate([[0], np.cumsum([m.shape[0] for m in matrices])])
+        offsets = np.concatenate([offset for _, offset in self.layers] + [self.output_offset])
+        return (
+            parts.astype(np.int64),
+            stacked.indptr.astype(np.int64),
+            stacked.indices.astype(np.int64),
+            stacked.data.astype(float),
+            offsets.astype(float),
+        )
 
     @cached_property
     def _sparse_blocks(self) -> list[list[csr_matrix]]:
