@@ -84,7 +84,8 @@ def test_the_drake_realisation_computes_what_numpy_computes():
         diagram.get_input_port().FixValue(context, sample)
         expected = output_map @ network.evaluate(input_map @ sample)
         assert diagram.get_output_port().Eval(context) == pytest.approx(expected, rel=1e-12, abs=1e-9)
-        assert composed.evaluate(sample) == pytest.approx(expected, rel=1e-12, abs=1e-9)
+        assert composed.evaluate(sample) == pytest.approx(expected, rel=1e-12, abs=1e-9)  # compiled kernel
+        assert composed.evaluate(sample[:, None])[:, 0] == pytest.approx(expected, rel=1e-12, abs=1e-9)  # sparse
 
 
 @pytest.fixture(scope="module")
