@@ -41,7 +41,9 @@ rule report:
         )
 
 
-# The run's index: every study of this run, its kind, status and links to its reports.
+# The run's index: every study of this run, its kind, status and links to its reports. Its own process, once per
+# run: on a cluster this local rule runs in the Snakemake process that submits the jobs, which has no core count
+# for a worker pool.
 rule index:
     input:
         reports=expand(
@@ -55,8 +57,6 @@ rule index:
     params:
         studies=list(PLANS),
     run:
-        command_in_worker(
-            workflow.cores,
-            ["index", "--results", "results", "--out", output[0], *params.studies],
-            log[0],
+        shell(
+            "{PYTHON:q} -m vdstudy index --results results --out {output:q} {params.studies:q} 2> {log:q}"
         )

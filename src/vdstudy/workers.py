@@ -3,7 +3,7 @@
 A fresh `python -m vdstudy ...` process spends one to three seconds importing pydrake, pandas, pint, scipy,
 matplotlib and WeasyPrint and reading the study before its work starts: longer than many cases simulate and than
 most studies' tables take. Under the local profile the rules' `run:` blocks execute in threads of the Snakemake
-process (`force-use-threads`), so a simulate job hands its case, and an extremes, analyse, report or index job its
+process (`force-use-threads`), so a simulate job hands its case, and an extremes, analyse or report job its
 command line, to a pool of worker processes started once per run, one per core: each worker imports once, keeps
 the plans it has read while their files are unchanged, and exits when the process that started it is gone. A
 job's inputs, outputs, log, fingerprint and rerun behaviour are those of the process it replaces (the job's error
@@ -126,7 +126,7 @@ def simulate_in_worker(workers: int, study: str, case: str, parquet: str, record
 
 
 def command_in_worker(workers: int, argv: list[str], log: str) -> None:
-    """Run `python -m vdstudy <argv>` (extremes, analyse, report, index) in the run's worker pool; raise, naming
+    """Run `python -m vdstudy <argv>` (extremes, analyse, report) in the run's worker pool; raise, naming
     the log, if it exits with a status other than 0, as a failed shell command fails its job."""
     status = _in_pool(workers, f"vdstudy {argv[0]}", log, _command, list(argv), log)
     if status != 0:

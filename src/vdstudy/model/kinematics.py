@@ -5,7 +5,8 @@ Two formulations, chosen per study (`kinematics:`):
   so s = r_q · q + s0 and ṡ = r_v · v with constant rows. Exact for prismatic guides, a small-angle
   approximation for rotating bodies; one matrix product for all elements.
 - exact: positions and Jacobians of the attachment points at the current q (Drake kinematics, one call per
-  body), deflections from the actual geometry. Several times slower per evaluation.
+  body), deflections from the actual geometry, assembled by a compiled kernel (vdstudy.model.exact_kernel): a
+  derivative evaluation of the trolleybus costs 3.8 times the linearized one.
 
 A measured quantity is one of: the distance change of two points along a fixed world direction or along the
 line between them (`PointPair`), the compression of a point-contact tire (`TireCompression`), a joint
