@@ -22,7 +22,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import psutil
 from run import ROOT, SNAKEMAKE, merge_figures  # bench/run.py: the workflow with the local profile
 
@@ -98,11 +97,8 @@ def timed(command: list[str], folder: Path, kill_after: float | None = None) -> 
 
 
 def job_times(folder: Path, rule: str) -> list[float]:
-    """Wall times [s] of the rule's jobs: a simulate job's from its log (it has no benchmark), the others'
-    from their benchmark files."""
-    if rule == "simulate":
-        return [job_wall_time(log) for log in (folder / "logs/simulate").rglob("*.log")]
-    return [float(pd.read_csv(f, sep="\t")["s"].iloc[0]) for f in (folder / "benchmarks" / rule).rglob("*.tsv")]
+    """Wall times [s] of the rule's jobs, from the last line of their logs (vdstudy.workers)."""
+    return [job_wall_time(log) for log in (folder / "logs" / rule).rglob("*.log")]
 
 
 def main() -> None:

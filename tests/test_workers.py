@@ -1,5 +1,5 @@
-"""The warm worker pool of the simulate jobs (vdstudy.workers): same files as the command, plans reread when a
-file changes, a worker that dies fails its job and not the next one."""
+"""The warm worker pool of the jobs (vdstudy.workers): same files as the command, plans reread when a file
+changes, a worker that dies fails its job and not the next one, a command's exit status and error output."""
 
 from __future__ import annotations
 
@@ -118,6 +118,13 @@ def test_a_command_in_a_worker_fails_its_job_with_its_status_and_its_message_in_
     text = log.read_text()
     assert "error:" in text and "missing.yaml" in text
     assert workers.job_wall_time(log) > 0.0
+
+
+def test_a_command_line_that_argparse_rejects_fails_its_job_and_does_not_escape_the_worker(tmp_path):
+    log = tmp_path / "extremes.log"
+    with pytest.raises(RuntimeError, match=r"vdstudy extremes --study exited with status 2"):
+        workers.command_in_worker(1, ["extremes", "--study"], str(log))  # SystemExit(2) inside the worker
+    assert "usage: vdstudy extremes" in log.read_text()
 
 
 def test_a_jobs_log_takes_the_c_libraries_error_output_too(tmp_path, capfd):

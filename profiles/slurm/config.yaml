@@ -14,7 +14,8 @@ default-resources:
   mem_mb: 1000
   runtime: 10 # min
   cpus_per_task: 1
-# Per rule, measured on the shipped studies (peak resident memory and wall time of one job, benchmarks/):
+# Per rule, measured on the shipped studies (peak resident memory and wall time of one job, from the case
+# records and the jobs' logs):
 # one simulation is single-threaded (DESIGN.md); reports render with matplotlib and WeasyPrint.
 set-resources:
   simulate: {mem_mb: 1000, runtime: 30, cpus_per_task: 1} # ~400 MB, seconds to a few minutes per case

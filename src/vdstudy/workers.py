@@ -24,7 +24,7 @@ from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, redirect_stderr
 from pathlib import Path
 
-TASKS_PER_WORKER = 500  # a worker is replaced after this many cases, so nothing it accumulates grows unbounded
+TASKS_PER_WORKER = 500  # a worker is replaced after this many jobs, so nothing it accumulates grows unbounded
 OWNER_CHECK_S = 1.0  # [s] how often a worker checks that the process that started it is alive
 JOB_WALL_TIME = "job wall time [s]: "  # the last line of a job's log
 
@@ -64,6 +64,8 @@ def _command(argv: list[str], log: str) -> int:
     with _stderr_to(log):
         try:
             return main(argv)
+        except SystemExit as exc:  # argparse's own exit on a bad argument: its status, its message in the log
+            return exc.code if isinstance(exc.code, int) else 1
         except Exception:
             traceback.print_exc()
             return 1

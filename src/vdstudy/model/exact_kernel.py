@@ -3,8 +3,9 @@
 Per derivative evaluation of a vehicle with exact kinematics the geometry changes, so the element arguments,
 their velocity rows and the force network are evaluated anew. In numpy that is some forty small array operations
 of a few microseconds each, four times the plant's own derivative on the trolleybus; each kernel below is one
-call. They compute what `vdstudy.model.kinematics.ExactKinematics` and `vdstudy.model.network.Network` compute in
-numpy, which stay the reference (tests/test_kinematics.py compares both to rounding).
+call. `vdstudy.model.kinematics.ExactKinematics` and `vdstudy.model.network.Network` call them; the tests check them
+against finite differences of the arguments and Drake's q̇ map (tests/test_kinematics.py), and against the
+network's Drake realisation and its sparse many-sample path (tests/test_force_network.py).
 """
 
 from __future__ import annotations
@@ -76,7 +77,7 @@ def element_arguments(
 @njit(cache=True)
 def network_outputs(
     e: np.ndarray,
-    layer_pointers: np.ndarray,  # per layer: its first row in the stacked CSR rows (layers + 1 entries)
+    layer_pointers: np.ndarray,  # the first row of each layer, then of the outputs, then their end (layers + 2)
     row_pointers: np.ndarray,  # CSR of every layer's weights, then the outputs', one after another
     columns: np.ndarray,
     weights: np.ndarray,

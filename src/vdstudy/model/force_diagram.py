@@ -11,7 +11,7 @@ the integrator.
   argument, which reads a few coordinates) and Saturations (max(0, ·)) in C++; no Python runs during the
   integration.
 - exact kinematics: one Python system evaluates the geometry (vdstudy.model.kinematics.ExactKinematics) and
-  the same network with numpy.
+  the same network, by compiled kernels (vdstudy.model.exact_kernel).
 """
 
 from __future__ import annotations
@@ -141,7 +141,7 @@ class ExactForces(LeafSystem):
 
     def __init__(self, forces: ElementForces, nq: int, nv: int, width: int):
         super().__init__()
-        self._forces, self._nq, self._nv = forces, nq, nv
+        self._forces, self._nq = forces, nq
         self._input = self.DeclareVectorInputPort("w", width)
         self.DeclareVectorOutputPort("generalized_force_and_internal_rates", nv + forces.internal_size, self._calc)
 

@@ -25,7 +25,8 @@ from vdstudy.schema.vehicle import Vehicle
 
 
 class ElementForces:
-    """The force network of a vehicle with its kinematics and the road under its tires; plain numpy."""
+    """The force network of a vehicle with its kinematics and the road under its tires, evaluated outside the
+    diagram (post-processing, statics, spectra)."""
 
     def __init__(self, vehicle: Vehicle, kinematics, road_input: RoadInput | None):
         """`kinematics`: a LinearizedKinematics or ExactKinematics of the vehicle's element measures;

@@ -94,7 +94,7 @@ class _PointKinematics:
         self._context = plant.CreateDefaultContext()
         self._nv = plant.num_velocities()
         world_points = [i for i, p in enumerate(points) if p.body == WORLD]
-        self._world_positions = np.array([points[i].point for i in world_points], dtype=float).reshape(-1, 3).T
+        world_positions = np.array([points[i].point for i in world_points], dtype=float).reshape(-1, 3).T
         self.spherical = [  # (first q index, first v index) of each spherical (BallRpy) joint
             (joint.position_start(), joint.velocity_start())
             for joint in (plant.get_joint(index) for index in plant.GetJointIndices())
@@ -106,7 +106,7 @@ class _PointKinematics:
             p_BoP_B = np.column_stack([np.asarray(points[i].point) - model.origin(body) for i in index])
             self._per_body.append((model.frame(body), p_BoP_B, index))
         self._positions = np.zeros((3, len(points)))
-        self._positions[:, world_points] = self._world_positions
+        self._positions[:, world_points] = world_positions
         self._jacobians = np.zeros((len(points), 3, self._nv))  # a world point's stays zero
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -149,7 +149,7 @@ class ExactKinematics:
 
     def __init__(self, measures: list[Measure], model: PlantModel):
         self.size = len(measures)
-        nq, nv = model.plant.num_positions(), model.plant.num_velocities()
+        nq = model.plant.num_positions()
         points: list[Attachment] = []
 
         def add(attachment):
@@ -164,7 +164,7 @@ class ExactKinematics:
             for k, m in enumerate(measures)
             if isinstance(m, LoadMeasure)
         ]
-        # one array per column of each kind, so that every kind is assembled in a few vectorized operations
+        # one array per column of each kind: the arguments of the compiled kernel (vdstudy.model.exact_kernel)
         self._pair_element, self._pair_a, self._pair_b = (np.array([p[i] for p in pairs], dtype=int) for i in range(3))
         directions = [p[3] if p[3] is not None else (np.nan,) * 3 for p in pairs]
         self._pair_direction = np.ascontiguousarray(np.array(directions, dtype=float).reshape(-1, 3).T)
@@ -174,14 +174,14 @@ class ExactKinematics:
             np.array([c[i] for c in coordinates], dtype=int) for i in range(3)
         )
         self._points = _PointKinematics(model, points)
-        self._nq, self._nv = nq, nv
+        self._nq = nq
         need_map = bool(coordinates) and not model.plant.IsVelocityEqualToQDot()
         # a coordinate's rate on a spherical joint is a row of its roll-pitch-yaw map (q index = v index there)
         self._spherical_q = np.array([q for q, _ in self._points.spherical] if need_map else [], dtype=int)
         self._no_spherical = np.zeros(0, dtype=int)  # for the rows w.r.t. q̇
         self._design_lengths = np.zeros(len(pairs))
         design, jacobians = self._points.evaluate(np.zeros(nq))
-        lengths, _ = self._assemble(design, jacobians, np.zeros(nq), velocity_rows=False)
+        lengths, _ = self._assemble(design, jacobians, np.zeros(nq), velocity_rows=False)  # (rows unused)
         self._design_lengths = lengths[self._pair_element]  # the length (or position along a direction) at q = 0
 
     def _assemble(self, positions, jacobians, q, velocity_rows: bool) -> tuple[np.ndarray, np.ndarray]:

@@ -11,7 +11,8 @@ vehicle, and the rates of their internal states, are one function of the inputs 
     h_k = max(0, A_k [e; h_1; …; h_{k−1}] + b_k),   k = 1 … L,        y = C [e; h_1; …; h_L] + c,
 
 a ReLU network with skip connections. `NetworkBuilder` composes it from `Expression`s; a ramp lands in the layer
-after the deepest ramp its argument uses. `Network` evaluates it with numpy (`evaluate`) and has its matrices for
+after the deepest ramp its argument uses. `Network` evaluates it (`evaluate`: a compiled kernel for one sample,
+sparse matrices for many) and has its matrices for
 the Drake diagram (vdstudy.model.force_diagram), so the simulation and every post-processing step compute the
 same numbers the same way.
 """
@@ -133,6 +134,8 @@ class Network:
 
     def evaluate(self, e: np.ndarray) -> np.ndarray:
         """Outputs y for inputs e of shape (input_size,) or (input_size, samples)."""
+        if e.shape[0] != self.input_size:
+            raise ValueError(f"the network takes {self.input_size} inputs, not {e.shape[0]}")
         if e.ndim == 1:  # one evaluation, compiled: the exact-kinematics force path makes one per derivative
             from vdstudy.model.exact_kernel import network_outputs
 

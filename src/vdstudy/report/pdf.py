@@ -2,7 +2,7 @@
 
 Each inline figure goes to WeasyPrint as an SVG image (`<img src="data:image/svg+xml;base64,...">`), drawn by
 the same SVG renderer: inline, its thousands of nodes would also be parsed as HTML and given CSS styles, which
-made up half the time of a report with many figures (the comfort study's: 11.2 s → 5.0 s for the PDF).
+cost a quarter of the PDF's time (the Morris study's report: 13.0 s → 9.4 s, the comfort study's 11.2 s → 9.5 s).
 """
 
 from __future__ import annotations
