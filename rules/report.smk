@@ -27,16 +27,15 @@ rule report:
     run:
         command_in_worker(
             workflow.cores,
-            [
-                "report",
-                "--study",
-                params.study,
-                "--results",
-                params.results,
+            ["report", "--study", params.study, "--results", params.results]
+            + [
                 "--out",
                 output.html,
-            ]
-            + ["--pdf", output.pdf, "--summary", output.summary],
+                "--pdf",
+                output.pdf,
+                "--summary",
+                output.summary,
+            ],
             log[0],
         )
 

@@ -7,8 +7,8 @@ process (`force-use-threads`), so a simulate job hands its case, and an extremes
 command line, to a pool of worker processes started once per run, one per core: each worker imports once, keeps
 the plans it has read while their files are unchanged, and exits when the process that started it is gone. A
 job's inputs, outputs, log, fingerprint and rerun behaviour are those of the process it replaces (the job's error
-output, Python's and the C libraries' alike, goes to its log); a worker that dies fails its job as a crashed
-process did, and the next job starts a new pool.
+output, Python's and the C libraries' alike, goes to its log); a worker that dies breaks the pool, which fails
+every job running in it as crashed processes would, and the next job starts a new pool.
 """
 
 from __future__ import annotations

@@ -77,30 +77,24 @@ def element_arguments(
 @njit(cache=True)
 def network_outputs(
     e: np.ndarray,
-    layer_pointers: np.ndarray,  # the first row of each layer, then of the outputs, then their end (layers + 2)
+    ramps: int,  # rows of all layers together; the rows after them are the outputs'
     row_pointers: np.ndarray,  # CSR of every layer's weights, then the outputs', one after another
     columns: np.ndarray,
     weights: np.ndarray,
     offsets: np.ndarray,  # b of every layer's rows, then c of the outputs
 ) -> np.ndarray:
     """y = C [e; h_1 … h_L] + c, h_k = max(0, A_k [e; h_1 … h_{k−1}] + b_k) (vdstudy.model.network)."""
-    layers = layer_pointers.size - 2
-    ramps = layer_pointers[layers] - layer_pointers[0]
     stack = np.empty(e.size + ramps)
     stack[: e.size] = e
-    for row in range(layer_pointers[layers]):  # the layers' rows in order: each reads only rows before it
+    y = np.empty(row_pointers.size - 1 - ramps)
+    for row in range(row_pointers.size - 1):  # in order: a layer's row reads only the rows before its layer
         total = offsets[row]
         for entry in range(row_pointers[row], row_pointers[row + 1]):
             total += weights[entry] * stack[columns[entry]]
-        stack[e.size + row] = max(total, 0.0)
-    outputs = layer_pointers[layers + 1] - layer_pointers[layers]
-    y = np.empty(outputs)
-    for r in range(outputs):
-        row = layer_pointers[layers] + r
-        total = offsets[row]
-        for entry in range(row_pointers[row], row_pointers[row + 1]):
-            total += weights[entry] * stack[columns[entry]]
-        y[r] = total
+        if row < ramps:
+            stack[e.size + row] = max(total, 0.0)
+        else:
+            y[row - ramps] = total
     return y
 
 
@@ -109,10 +103,10 @@ def generalized_forces_and_rates(
     w: np.ndarray,  # the force system's input [q; v; z; road heights, rates (if any); λ; 1]
     s: np.ndarray,
     rows: np.ndarray,  # R_v at q
-    internal: int,  # internal states z
+    nz: int,  # internal states z
     tires: int,
     has_road: bool,
-    layer_pointers: np.ndarray,
+    ramps: int,
     row_pointers: np.ndarray,
     columns: np.ndarray,
     weights: np.ndarray,
@@ -121,7 +115,6 @@ def generalized_forces_and_rates(
     """[Q; ż] of vdstudy.model.force_diagram.ExactForces: the network inputs e = [s; R_v v; z; road; λ], its
     outputs y = [T; ż], Q = −R_vᵀ T."""
     n, nv = rows.shape
-    nz = internal
     plant_size = 2 * nv
     e = np.zeros(2 * n + nz + 2 * tires + 1)
     e[:n] = s
@@ -130,7 +123,7 @@ def generalized_forces_and_rates(
     if has_road:
         e[2 * n + nz : 2 * n + nz + 2 * tires] = w[plant_size + nz : plant_size + nz + 2 * tires]
     e[-1] = w[w.size - 2]
-    y = network_outputs(e, layer_pointers, row_pointers, columns, weights, offsets)
+    y = network_outputs(e, ramps, row_pointers, columns, weights, offsets)
     result = np.empty(nv + nz)
     result[:nv] = -(rows.T @ y[:n])
     result[nv:] = y[n:]

@@ -142,12 +142,13 @@ class ExactForces(LeafSystem):
     def __init__(self, forces: ElementForces, nq: int, nv: int, width: int):
         super().__init__()
         self._forces, self._nq = forces, nq
+        # the kernel's sizes and network arrays, fixed for the system's life
+        sizes = forces.internal_size, forces.tire_index.size, forces.road_input is not None
+        self._kernel_arguments = (*sizes, *forces.network.compiled)
         self._input = self.DeclareVectorInputPort("w", width)
         self.DeclareVectorOutputPort("generalized_force_and_internal_rates", nv + forces.internal_size, self._calc)
 
     def _calc(self, context, output: BasicVector):
         w = self._input.Eval(context)
-        forces = self._forces
-        s, rows = forces.kinematics.values_and_rows(w[: self._nq])
-        sizes = forces.internal_size, forces.tire_index.size, forces.road_input is not None
-        output.SetFromVector(generalized_forces_and_rates(w, s, rows, *sizes, *forces.network.compiled))
+        s, rows = self._forces.kinematics.values_and_rows(w[: self._nq])
+        output.SetFromVector(generalized_forces_and_rates(w, s, rows, *self._kernel_arguments))

@@ -179,10 +179,10 @@ class ExactKinematics:
         # a coordinate's rate on a spherical joint is a row of its roll-pitch-yaw map (q index = v index there)
         self._spherical_q = np.array([q for q, _ in self._points.spherical] if need_map else [], dtype=int)
         self._no_spherical = np.zeros(0, dtype=int)  # for the rows w.r.t. q̇
-        self._design_lengths = np.zeros(len(pairs))
+        self._design_lengths = np.zeros(len(pairs))  # while the kernel computes them: lengths at q = 0
         design, jacobians = self._points.evaluate(np.zeros(nq))
         lengths, _ = self._assemble(design, jacobians, np.zeros(nq), velocity_rows=False)  # (rows unused)
-        self._design_lengths = lengths[self._pair_element]  # the length (or position along a direction) at q = 0
+        self._design_lengths = lengths[self._pair_element]  # (or the position along a fixed direction)
 
     def _assemble(self, positions, jacobians, q, velocity_rows: bool) -> tuple[np.ndarray, np.ndarray]:
         """Arguments and their rows from point positions and Jacobians (w.r.t. v, or w.r.t. q̇), by the compiled

@@ -25,6 +25,8 @@ from functools import cached_property
 import numpy as np
 from scipy.sparse import csr_matrix
 
+from vdstudy.model.exact_kernel import network_outputs
+
 
 @dataclass(frozen=True)
 class Expression:
@@ -137,8 +139,6 @@ class Network:
         if e.shape[0] != self.input_size:
             raise ValueError(f"the network takes {self.input_size} inputs, not {e.shape[0]}")
         if e.ndim == 1:  # one evaluation, compiled: the exact-kinematics force path makes one per derivative
-            from vdstudy.model.exact_kernel import network_outputs
-
             return network_outputs(np.asarray(e, dtype=float), *self.compiled)
         # many samples: sparse weights (a ramp reads a few inputs), split by the layer they read, no stacking
         blocks = [e]
@@ -148,16 +148,18 @@ class Network:
         return output + self.output_offset[:, None]
 
     @cached_property
-    def compiled(self) -> tuple[np.ndarray, ...]:
-        """The arguments of vdstudy.model.exact_kernel.network_outputs after the inputs: every layer's rows and then
-        the outputs' as one CSR matrix over the stack [e; h_1 … h_L], with each part's first row and the offsets."""
+    def compiled(self) -> tuple:
+        """The arguments of vdstudy.model.exact_kernel.network_outputs after the inputs: the number of ramps, and
+        every layer's rows and then the outputs' as one CSR matrix over the stack [e; h_1 … h_L] with their
+        offsets."""
         matrices = [weights for weights, _ in self.layers] + [self.output_weights]
-        width = self.input_size + sum(offset.size for _, offset in self.layers)
-        stacked = csr_matrix(np.vstack([np.pad(m, ((0, 0), (0, width - m.shape[1]))) for m in matrices]))
-        parts = np.concatenate([[0], np.cumsum([m.shape[0] for m in matrices])])
+        ramps = sum(offset.size for _, offset in self.layers)
+        stacked = csr_matrix(
+            np.vstack([np.pad(m, ((0, 0), (0, self.input_size + ramps - m.shape[1]))) for m in matrices])
+        )
         offsets = np.concatenate([offset for _, offset in self.layers] + [self.output_offset])
         return (
-            parts.astype(np.int64),
+            ramps,
             stacked.indptr.astype(np.int64),
             stacked.indices.astype(np.int64),
             stacked.data.astype(float),
