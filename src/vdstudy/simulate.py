@@ -48,9 +48,8 @@ def state_names(system: VehicleSystem) -> list[str]:
     for (joint, coordinate), (q_index, v_index) in system.plant_model.coordinate_index.items():
         names[q_index] = f"position of joint {joint!r} ({coordinate})"
         names[system.nq + v_index] = f"velocity of joint {joint!r} ({coordinate})"
-    elements = system.vehicle.force_elements
     return names + [
-        f"internal damper deflection of force element {elements[i].name!r}" for i in system.forces.internal_owner
+        f"internal damper deflection of force element {system.forces.names[i]!r}" for i in system.forces.internal_owner
     ]
 
 

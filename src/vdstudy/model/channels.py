@@ -39,7 +39,7 @@ def channel_values(
     for name in names:
         channel = vehicle.channel(name)
         if isinstance(channel, ElementChannel):
-            i = index[channel.element]
+            i = index[channel.measure]
             si = {
                 "element_deflection": s[i] - s_static[i, 0],
                 "element_velocity": sd[i],

@@ -28,16 +28,27 @@ class ElementForces:
     """The force network of a vehicle with its kinematics and the road under its tires, evaluated outside the
     diagram (post-processing, statics, spectra)."""
 
-    def __init__(self, vehicle: Vehicle, kinematics, road_input: RoadInput | None):
+    def __init__(self, vehicle: Vehicle, kinematics, road_input: RoadInput | None, speed: float = 0.0):
         """`kinematics`: a LinearizedKinematics or ExactKinematics of the vehicle's element measures;
-        `road_input`: the road under the tires (vdstudy.model.road_input.RoadInput), None for a level road."""
+        `road_input`: the road under the tires (vdstudy.model.road_input.RoadInput), None for a level road;
+        `speed`: the running speed [m/s] (wheel-rail creepages are relative to it)."""
         elements = vehicle.force_elements
-        self.kinematics = kinematics
-        self.names = [e.name for e in elements]
-        self.size = n = len(elements)
         families = [FAMILIES[e.kind] for e in elements]
-        self.tire_index = np.array([i for i, f in enumerate(families) if f.touches_road], dtype=int)
-        self.internal_owner = np.array([i for i, f in enumerate(families) for _ in range(f.internal_states)], dtype=int)
+        self.kinematics = kinematics
+        # one entry per measure: an element of several measures names its first by its own name, the others
+        # '<element>.<part>' (docs/vehicle-models.md)
+        self.owner = np.array([i for i, f in enumerate(families) for _ in range(f.measures)], dtype=int)
+        self.names = [
+            e.name if k == 0 else f"{e.name}.{f.parts[k]}"
+            for e, f in zip(elements, families, strict=True)
+            for k in range(f.measures)
+        ]
+        self.size = n = self.owner.size
+        first = np.concatenate([[0], np.cumsum([f.measures for f in families])]).astype(int)
+        self.tire_index = first[[i for i, f in enumerate(families) if f.touches_road]]
+        self.internal_owner = np.array(
+            [first[i] for i, f in enumerate(families) for _ in range(f.internal_states)], dtype=int
+        )
         self.internal_size = self.internal_owner.size
         self.road_input = road_input
         self.load_factor = 1.0  # λ, the factor on every applied load (1: the file's loads)
@@ -46,17 +57,21 @@ class ElementForces:
         builder = NetworkBuilder(self.input_size)
         forces, rates, z, road = [], [], 0, 0
         for i, (element, family) in enumerate(zip(elements, families, strict=True)):
+            measures = range(first[i], first[i + 1])
             inputs = ElementInputs(
-                argument=builder.input(i),
-                rate=builder.input(n + i),
+                argument=builder.input(first[i]),
+                rate=builder.input(n + first[i]),
                 internal=tuple(builder.input(2 * n + z + k) for k in range(family.internal_states)),
                 road=(builder.input(2 * n + nz + road), builder.input(2 * n + nz + nt + road))
                 if family.touches_road
                 else None,
                 load_factor=builder.input(self.input_size - 1),
+                arguments=tuple(builder.input(j) for j in measures),
+                rates=tuple(builder.input(n + j) for j in measures),
+                speed=speed,
             )
             force, internal_rates = family.force(element, inputs, builder)
-            forces.append(force)
+            forces.extend(force if family.parts else [force])
             rates.extend(internal_rates)
             z += family.internal_states
             road += family.touches_road

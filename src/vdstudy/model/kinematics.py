@@ -23,7 +23,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 
 from vdstudy.model.exact_kernel import element_arguments
 from vdstudy.model.plant import PlantModel
-from vdstudy.schema.elements import AppliedLoad, Attachment, JointSpring, TireContact
+from vdstudy.schema.elements import AppliedLoad, Attachment, JointSpring, TireContact, WheelRailContact
 from vdstudy.schema.vehicle import WORLD, Vehicle
 
 
@@ -68,8 +68,23 @@ class LoadMeasure:
 Measure = PointPair | TireCompression | JointCoordinate | LoadMeasure
 
 
+def _contact_points(contact: WheelRailContact) -> list[PointPair]:
+    """The contact points' displacements from the rails, in WheelRailContact.PARTS order: lateral (y) left and
+    right, longitudinal (x) left and right; the points ± b beside the wheelset centre, r0 below it (on the rails)."""
+    x, y, z = contact.center
+    b, z = contact.contact_half_distance, z - contact.rolling_radius
+    sides = {"left": (x, y + b, z), "right": (x, y - b, z)}
+    axes = {"lateral": (0.0, 1.0, 0.0), "longitudinal": (1.0, 0.0, 0.0)}
+    pairs = []
+    for part in contact.PARTS:
+        axis, side = part.split("_")
+        a = Attachment.model_construct(body=WORLD, point=sides[side])
+        pairs.append(PointPair(a, Attachment.model_construct(body=contact.body, point=sides[side]), axes[axis]))
+    return pairs
+
+
 def element_measures(vehicle: Vehicle, model: PlantModel) -> list[Measure]:
-    """The argument of every force element, in the vehicle file's order."""
+    """The arguments of every force element, in the vehicle file's order (a wheel-rail contact has four)."""
     measures: list[Measure] = []
     for e in vehicle.force_elements:
         if isinstance(e, TireContact):
@@ -80,6 +95,8 @@ def element_measures(vehicle: Vehicle, model: PlantModel) -> list[Measure]:
             measures.append(JointCoordinate(*model.coordinate_index[(e.joint, e.coordinate)]))
         elif isinstance(e, AppliedLoad):
             measures.append(LoadMeasure(Attachment.model_construct(body=e.body, point=e.point), e.force, e.moment))
+        elif isinstance(e, WheelRailContact):
+            measures.extend(_contact_points(e))
         else:
             measures.append(PointPair(e.a, e.b, e.direction))
     return measures

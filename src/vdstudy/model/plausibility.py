@@ -61,7 +61,8 @@ def tire_pulls(system: VehicleSystem, times: np.ndarray, force: np.ndarray) -> l
 
 def compressed_through(system: VehicleSystem, times: np.ndarray, deflection: np.ndarray) -> list[Finding]:
     findings = []
-    for i, element in enumerate(system.vehicle.force_elements):
+    for i, owner in enumerate(system.forces.owner):
+        element = system.vehicle.force_elements[owner]
         length = design_length(element)
         bad = length + deflection[i] <= 0.0
         if length > 1e-9 and bad.any():

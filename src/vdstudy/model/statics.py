@@ -112,7 +112,8 @@ def check_lengths(system: VehicleSystem, q: np.ndarray) -> None:
     if system.kinematics != "linearized":
         kinematics = KINEMATICS["linearized"](element_measures(system.vehicle, system.plant_model), system.plant_model)
     deflection = kinematics.q_rows @ q
-    for element, s in zip(system.vehicle.force_elements, deflection, strict=True):
+    for owner, s in zip(system.forces.owner, deflection, strict=True):
+        element = system.vehicle.force_elements[owner]
         length = design_length(element)
         if length > 1e-9 and length + s <= 0.0:
             raise StaticEquilibriumError(

@@ -69,7 +69,7 @@ def build_system(
     road_input = None
     if road is not None and speed > 0:
         road_input = RoadInput(road, tire_lookup(vehicle), speed, duration or road.extent / speed)
-    forces = ElementForces(vehicle, element_kinematics, road_input)
+    forces = ElementForces(vehicle, element_kinematics, road_input, speed)
     load_source = add_forces(builder, plant, forces)
     builder.ExportOutput(plant.get_state_output_port(), "state")
     diagram = builder.Build()

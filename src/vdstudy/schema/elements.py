@@ -1,16 +1,16 @@
 """Force elements of a vehicle file: springs, dampers, tires, joint springs, dampers in series with bushings,
-applied loads; each with its attachment and its force laws (vdstudy.schema.characteristics)."""
+applied loads, wheel-rail contacts; each with its attachment and its force laws (vdstudy.schema.characteristics)."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
 import numpy as np
 from pydantic import Discriminator, Field, model_validator
 
 from vdstudy.schema.characteristics import DamperLaw, SpringLaw, TorsionalDamperLaw, TorsionalSpringLaw
 from vdstudy.schema.joints import Coordinate
-from vdstudy.schema.quantities import Direction, ForceVector, Length, Position, Strict, TorqueVector
+from vdstudy.schema.quantities import Direction, Force, ForceVector, Length, Position, Strict, TorqueVector
 
 
 class Attachment(Strict):
@@ -141,7 +141,55 @@ class AppliedLoad(Strict):
         return self
 
 
+class CreepCoefficients(Strict):
+    """Kalker's linear creep coefficients of one wheel: creep force per unit creepage [N]."""
+
+    longitudinal: Force = Field(description="f11, e.g. '10 MN'")
+    lateral: Force = Field(description="f22, e.g. '9 MN'")
+
+
+class WheelRailContact(Strict):
+    """The tangential (creep) forces between a wheelset's two wheels and the rails, on a track moving under the
+    vehicle at the running speed V.
+
+    The wheels touch the rails at `center` ± `contact_half_distance` (b) laterally. With the wheelset's lateral
+    displacement y (mean of the contact points') and yaw ψ, a rolling radius r0 ± γ y on the left and right wheel
+    (equivalent conicity γ), the creepages of the left (+) and right (−) wheel are
+
+        ξx = u̇/V ∓ γ y / r0   (u: longitudinal displacement of the contact point, −bψ on the left),
+        ξy = ẏc/V − ψ          (ẏc: lateral velocity of the contact point),
+
+    and each wheel's creep force is F = −μN g(f ξ / (μN)) per direction: linear (Kalker's f11, f22) for small
+    creepage and saturating at the friction limit μN (Johnson and Vermeulen's cubic g, each direction on its own).
+    The normal forces, the gravitational stiffness and the flange contact are other elements (a tire or spring
+    for the vertical load, a lateral spring with a clearance for the flange). Its measures are the contact
+    points' displacements along y and x, PARTS; a channel names one with `part:` (its force: the creep force on
+    the wheel along it, with the sign of a spring's, positive against the displacement).
+    """
+
+    PARTS: ClassVar[tuple[str, ...]] = ("lateral_left", "lateral_right", "longitudinal_left", "longitudinal_right")
+
+    kind: Literal["wheel_rail_contact"]
+    name: str
+    body: str = Field(description="the wheelset body")
+    center: Position = Field(description="the wheelset centre in the design configuration")
+    contact_half_distance: Length = Field(gt=0, description="b: half the lateral distance of the contact points")
+    rolling_radius: Length = Field(gt=0, description="r0: the wheels' rolling radius in the centred position")
+    conicity: float = Field(ge=0, description="γ: equivalent conicity of the wheel-rail profile pair [-]")
+    creep_coefficients: CreepCoefficients
+    wheel_load: Force = Field(gt=0, description="N: the static normal load of one wheel (for the friction limit)")
+    friction_coefficient: float = Field(gt=0, description="μ: wheel-rail friction coefficient [-]")
+    source: str | None = None
+
+
 ForceElement = Annotated[
-    Spring | Damper | SpringDamper | BushingInSeriesWithDamper | TireContact | JointSpring | AppliedLoad,
+    Spring
+    | Damper
+    | SpringDamper
+    | BushingInSeriesWithDamper
+    | TireContact
+    | JointSpring
+    | AppliedLoad
+    | WheelRailContact,
     Discriminator("kind"),
 ]

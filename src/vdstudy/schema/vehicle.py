@@ -60,13 +60,20 @@ class Body(Strict):
 
 
 class ElementChannel(Strict):
-    """Deflection (relative to static equilibrium), velocity or force of a force element."""
+    """Deflection (relative to static equilibrium), velocity or force of a force element; of one of its measures
+    (`part`) for an element of several (a wheel-rail contact: WheelRailContact.PARTS)."""
 
     kind: Literal["element_deflection", "element_velocity", "element_force"]
     name: str
     element: str
+    part: str | None = None
     unit: str
     label: str | None = None
+
+    @property
+    def measure(self) -> str:
+        """The measure's name in the force network (vdstudy.model.forces.ElementForces.names)."""
+        return self.element if self.part is None else f"{self.element}.{self.part}"
 
 
 class RelativeDisplacementChannel(Strict):
@@ -241,6 +248,8 @@ class Vehicle(Strict):
             where = f"channel {c.name!r}"
             if isinstance(c, ElementChannel) and c.element not in elements:
                 raise LocatedError(("channels", i, "element"), f"{where}: force element {c.element!r} does not exist")
+            if isinstance(c, ElementChannel):
+                _check_part(("channels", i, "part"), where, c, elements[c.element])
             if isinstance(c, ElementChannel) and isinstance(elements[c.element], AppliedLoad):
                 raise LocatedError(
                     ("channels", i, "element"),
@@ -328,6 +337,18 @@ def channel_dimension(channel, vehicle: Vehicle) -> str:
         "element_velocity": "angular_speed" if rotational else "speed",
         "element_force": "torque" if rotational else "force",
     }[channel.kind]
+
+
+def _check_part(key: tuple, who: str, channel: ElementChannel, element) -> None:
+    """A channel names a part exactly when its element has several measures, and then one of them."""
+    parts = getattr(element, "PARTS", ())
+    if parts and channel.part not in parts:
+        given = "names none" if channel.part is None else f"names part {channel.part!r}"
+        raise LocatedError(
+            key, f"{who}: force element {element.name!r} has the parts {', '.join(parts)}; the channel {given}"
+        )
+    if not parts and channel.part is not None:
+        raise LocatedError(key, f"{who}: force element {element.name!r} has no parts (part {channel.part!r})")
 
 
 def _unique(names: list[str], section: str) -> list[str]:

@@ -91,7 +91,7 @@ def from_free_oscillation(scales, ratios, tolerance: float) -> tuple[float, floa
 def _channel_row(system: VehicleSystem, channel) -> np.ndarray:
     """q-row of a monitored channel: how the joint coordinates move it (linearized at the design)."""
     if isinstance(channel, ElementChannel):
-        return system.forces.kinematics.q_rows[system.forces.names.index(channel.element)]
+        return system.forces.kinematics.q_rows[system.forces.names.index(channel.measure)]
     kinematics = KINEMATICS["linearized"]([channel_measure(system.plant_model, channel)], system.plant_model)
     return kinematics.q_rows[0]
 

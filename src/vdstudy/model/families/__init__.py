@@ -14,7 +14,7 @@ import importlib
 
 from vdstudy.model.families.base import ElementInputs, Family
 
-MODULES = ("two_laws", "tire", "damper_behind_bushing", "applied_load")
+MODULES = ("two_laws", "tire", "damper_behind_bushing", "applied_load", "wheel_rail")
 
 
 def _families() -> dict[str, Family]:

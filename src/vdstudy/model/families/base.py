@@ -9,24 +9,37 @@ from vdstudy.model.network import Expression
 
 @dataclass(frozen=True)
 class ElementInputs:
-    """The network inputs one element reads, as expressions."""
+    """The network inputs one element reads, as expressions; an element of several measures (`Family.measures`)
+    reads them all in `arguments` and `rates`, the first also as `argument` and `rate`."""
 
     argument: Expression  # s [m or rad]
     rate: Expression  # ṡ [m/s or rad/s]
     internal: tuple[Expression, ...]  # z, the element's internal states
     road: tuple[Expression, Expression] | None  # (height [m], rate [m/s]) of the road under a contact point
     load_factor: Expression  # λ [-]
+    arguments: tuple[Expression, ...] = ()  # every measure's s, in the order of `Family.parts`
+    rates: tuple[Expression, ...] = ()  # and their ṡ
+    speed: float = 0.0  # the running speed [m/s] of the case (0: at rest, statics)
 
 
 @dataclass(frozen=True)
 class Family:
     """A kind of force element: `force(element, inputs, network)` → (T, [ż, …]); with internal states,
-    `at_rest(element)` → the offsets d with z = s − d force-free."""
+    `at_rest(element)` → the offsets d with z = s − d force-free.
+
+    An element of several measures (a wheel-rail contact) names them in `parts`; its T is then a tuple, one force
+    conjugate to each measure (vdstudy.model.kinematics.element_measures gives the measures in the same order)."""
 
     force: object
     internal_states: int = 0
     touches_road: bool = False
     at_rest: object = None
+    parts: tuple[str, ...] = ()
+
+    @property
+    def measures(self) -> int:
+        """How many measures (arguments, each with its conjugate force) an element has."""
+        return max(len(self.parts), 1)
 
 
 def table_of(law):
