@@ -30,6 +30,7 @@ BUILT_IN = (
     "sensitivity",
     "variants",
     "critical_damping",
+    "critical_speed",
     "sweep",
     "identification",
     "global_sensitivity",

@@ -35,13 +35,12 @@ class ElementForces:
         elements = vehicle.force_elements
         families = [FAMILIES[e.kind] for e in elements]
         self.kinematics = kinematics
-        # one entry per measure: an element of several measures names its first by its own name, the others
-        # '<element>.<part>' (docs/vehicle-models.md)
+        # one entry per measure: an element of several measures names each '<element>.<part>'
         self.owner = np.array([i for i, f in enumerate(families) for _ in range(f.measures)], dtype=int)
         self.names = [
-            e.name if k == 0 else f"{e.name}.{f.parts[k]}"
+            f"{e.name}.{part}" if f.parts else e.name
             for e, f in zip(elements, families, strict=True)
-            for k in range(f.measures)
+            for part in f.parts or (None,)
         ]
         self.size = n = self.owner.size
         first = np.concatenate([[0], np.cumsum([f.measures for f in families])]).astype(int)
