@@ -6,7 +6,7 @@
 name: bogie_18-9945_critical_speed
 title: 18-9945 bogie, laden — critical (hunting) speed of the three identification stages
 description: >
-  Linearized eigenvalues over 20-300 km/h, bisected to 0.1 km/h, per stage; free runs at 120, 160 and 200 km/h.
+  Linearized eigenvalues over 20-450 km/h, bisected to 0.1 km/h, per stage; free runs at 120, 160 and 200 km/h.
 kind: critical_speed
 vehicle: ../vehicles/bogie_18-9945_running.yaml
 channels: [wheelset_front_lateral, wheelset_front_yaw, warp, creep_front_left_lateral]
@@ -14,7 +14,7 @@ solver: {integrator: runge_kutta3, accuracy: 1.0e-4, max_step: 2 ms, output_step
 verify_kinematics: false
 critical_speed:
   variants: [stage1, stage2, base]
-  search: [20 km/h, 300 km/h]
+  search: [20 km/h, 450 km/h]
   tolerance: 0.1 km/h
   speeds: [120 km/h, 160 km/h, 200 km/h]
   offsets:  # the whole bogie 1 mm to the left of the car body's centre line

@@ -1,7 +1,8 @@
 """All force elements of a vehicle as one network: arguments → element forces and internal rates.
 
 Element i has an argument s_i (deflection, positive in extension; tire compression; joint coordinate) and its
-rate ṡ_i. Its force T_i is conjugate to s_i, so the generalized force on the plant is Q = −R_vᵀ T. What T_i is
+rate ṡ_i, or several (a wheel-rail contact: one per `Family.parts`); each measure's force T_i is conjugate to its
+s_i, so the generalized force on the plant is Q = −R_vᵀ T. Below, n counts measures, not elements. What T_i is
 depends on the element's family (vdstudy.model.families); all of them together are one ReLU network
 (vdstudy.model.network) of the inputs
 
