@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from vdstudy.analysis.modal import modes
+from vdstudy.model.curving import Curving
 from vdstudy.model.families.wheel_rail import creep_law, saturation
+from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
 from vdstudy.schema.elements import WheelRailContact
 from vdstudy.schema.errors import InputError
@@ -115,3 +117,68 @@ def test_a_part_on_an_element_of_one_measure_is_an_error(tmp_path):
     (tmp_path / "wheelset.yaml").write_text(text)
     with pytest.raises(InputError, match="'primary_lateral_left' has no parts"):
         load_vehicle(tmp_path / "wheelset.yaml")
+
+
+def curving_equilibrium(vehicle, speed: float, curving: Curving) -> np.ndarray:
+    """[u, y, ψ] of the wheelset at its static equilibrium in the curve [m, m, rad]."""
+    system = build_system(vehicle, None, speed, curving=curving)
+    return solve_static_equilibrium(system).q
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_a_wheelset_free_in_plan_takes_the_pure_rolling_line_of_a_curve(side, tmp_path):
+    """Held along x only: the rolling-radius difference carries it round, y = −b r0 κ / γ (outward); the
+    uncompensated lateral acceleration a_y is taken by lateral creep alone, 2 f22 ψ = −m a_y."""
+    lines = WHEELSET.read_text().split("variants:")[0].splitlines()
+    held = (
+        "  - {name: hold, kind: spring, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: wheelset, point: "
+        "[0 m, 0 m, 0.475 m]}, direction: [1, 0, 0], stiffness: {kind: linear, rate: 4000 kN/m}}"
+    )
+    text = "\n".join(held if line.startswith("  - {name: primary_lateral_left") else line for line in lines)
+    (tmp_path / "free.yaml").write_text(
+        "\n".join(line for line in text.splitlines() if not line.startswith("  - {name: primary_"))
+    )
+    free = load_vehicle(tmp_path / "free.yaml")
+    assert [e.kind for e in free.force_elements] == ["wheel_rail_contact", "spring"]
+    curvature, speed = side / 650.0, 10.0  # creepages within the creep law's linear band (u < 0.01)
+    for cant in (0.0, 0.02, 0.05):  # an uncompensated acceleration outward, then inward (balanced at 0.025 m)
+        curving = Curving(curvature, np.arcsin(cant / 1.6))
+        lateral_acceleration = curving.gravity(speed, 9.81)[1]
+        _, y, yaw = curving_equilibrium(free, speed, curving)
+        assert y == pytest.approx(-B * R0 * curvature / CONICITY, rel=1e-6)
+        assert yaw == pytest.approx(-MASS * lateral_acceleration / (2 * F22), rel=1e-6, abs=1e-12)
+
+
+def test_a_wheelset_on_its_primary_suspension_in_a_curve_solves_the_hand_written_balance():
+    """k_y y − 2 f22 ψ = m a_y and k_ψ ψ + 2 f11 b (γ y / r0 + b κ) = 0 (the stiffness rows of the hand model,
+    the curve's terms on the right), solved by hand."""
+    curving = Curving(1 / 10e3, np.arcsin(0.005 / 1.6))  # a gentle curve: creepages in the law's linear band
+    speed = 10.0
+    lateral_acceleration = curving.gravity(speed, 9.81)[1]
+    stiffness = np.array([[LATERAL_STIFFNESS, -2 * F22], [2 * F11 * B * CONICITY / R0, YAW_STIFFNESS]])
+    load = np.array([MASS * lateral_acceleration, -2 * F11 * B**2 * curving.curvature])
+    expected = np.linalg.solve(stiffness, load)
+    _, y, yaw = curving_equilibrium(load_vehicle(WHEELSET), speed, curving)
+    np.testing.assert_allclose([y, yaw], expected, rtol=1e-6)
+
+
+def test_the_flange_force_is_on_the_wheel_toward_which_the_wheelset_moved(tmp_path):
+    """A 350 m curve pushes the wheelset outward (right) past a 2 mm clearance: the right wheel carries the flange
+    law of its lateral position, the left none (both carry the same creep force, at rest on the same yaw)."""
+    (tmp_path / "flange.csv").write_text("lateral [mm],force [kN]\n-12,-300\n-2,0\n2,0\n12,300\n")
+    text = WHEELSET.read_text().replace(
+        "    friction_coefficient: 0.3\n", "    friction_coefficient: 0.3\n    flange: {kind: table, file: flange.csv}\n"
+    )
+    (tmp_path / "wheelset.yaml").write_text(text)
+    vehicle = load_vehicle(tmp_path / "wheelset.yaml")
+    curving = Curving(1 / 350.0, np.arcsin(0.1 / 1.6))
+    system = build_system(vehicle, None, 25.0, curving=curving)
+    q = solve_static_equilibrium(system).q
+    _, _, force = system.forces.evaluate(np.zeros(1), system.rest_state(q)[:, None])
+    left, right = (system.forces.names.index(f"contact.lateral_{side}") for side in ("left", "right"))
+    y = q[1]  # the wheelset's lateral coordinate: at x_c = 0 the track centre line is the frame's x axis
+    assert y < -2e-3
+    flange = np.interp(y, [-0.012, -0.002, 0.002, 0.012], [-300e3, 0.0, 0.0, 300e3])
+    assert force[left, 0] - force[right, 0] == pytest.approx(-flange, rel=1e-9)
+    without = build_system(load_vehicle(WHEELSET), None, 25.0, curving=curving)
+    assert solve_static_equilibrium(without).q[1] < y  # without the flange it runs further out

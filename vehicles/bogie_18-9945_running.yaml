@@ -2,8 +2,8 @@
 # Same bogie as the bench model (bogie_18-9945_plan.yaml, Igembayev et al. 2017, Table 1), now under a car body
 # that runs straight at the study's speed (the world of this model): the bolster follows it through the centre
 # plate and turns under it against the friction of centre plate and side bearers (a linear yaw damper). The side frames and wheelsets move in plan (planar joints); the wheels roll
-# on the rails through wheel-rail contacts (Kalker's linear creep, Johnson-Vermeulen saturation) and meet a
-# flange beyond the flangeway clearance.
+# on the rails through wheel-rail contacts (Kalker's linear creep, Johnson-Vermeulen saturation) whose flanges
+# meet the rails beyond the flangeway clearance.
 # - spring sets: between bolster end and side frame, a lateral (shear) spring and a stiff longitudinal one;
 # - friction wedges: the warp (yaw) resistance of each bolster end, a pair of longitudinal springs at +-0.15 m;
 # - axle boxes: stiff longitudinally and laterally (no primary suspension), so each side frame carries its
@@ -60,22 +60,15 @@ force_elements:
     creep_coefficients: &creep {longitudinal: 10 MN, lateral: 9 MN}
     wheel_load: &wheel_load 115 kN
     friction_coefficient: &friction 0.3
+    flange: &flange
+      kind: table
+      file: data/flange_contact_1520.csv
+      source: "estimated: 7 mm flangeway clearance each side (1520 - 1440 - 2 x 33 mm)/2, then the rail's lateral stiffness 30 kN/mm"
     source: &contact_source >-
       estimated: 1520 mm gauge (contact points 1.58 m apart), 950 mm wheels, equivalent conicity of a worn
       freight profile 0.1; Kalker coefficients of a 115 kN wheel load (23.5 t per axle) on a 1:20 rail
       (Garg and Dukkipati, Dynamics of Railway Vehicle Systems, 1984, ch. 5, order of magnitude); dry rail 0.3
-  - {name: contact_rear, kind: wheel_rail_contact, body: wheelset_rear, center: [-0.925 m, 0 m, 0.475 m], contact_half_distance: 0.79 m, rolling_radius: 0.475 m, conicity: *conicity, creep_coefficients: *creep, wheel_load: *wheel_load, friction_coefficient: *friction, source: *contact_source}
-  # --- flanges: a stiff lateral contact beyond the flangeway clearance -----------------------------------------
-  - name: flange_front
-    kind: spring
-    a: {body: world, point: [0.925 m, 0 m, 0.475 m]}
-    b: {body: wheelset_front, point: [0.925 m, 0 m, 0.475 m]}
-    direction: [0, 1, 0]
-    stiffness: &flange
-      kind: table
-      file: data/flange_contact_1520.csv
-      source: "estimated: 7 mm flangeway clearance each side (1520 - 1440 - 2 x 33 mm)/2, then the rail's lateral stiffness 30 kN/mm"
-  - {name: flange_rear, kind: spring, a: {body: world, point: [-0.925 m, 0 m, 0.475 m]}, b: {body: wheelset_rear, point: [-0.925 m, 0 m, 0.475 m]}, direction: [0, 1, 0], stiffness: *flange}
+  - {name: contact_rear, kind: wheel_rail_contact, body: wheelset_rear, center: [-0.925 m, 0 m, 0.475 m], contact_half_distance: 0.79 m, rolling_radius: 0.475 m, conicity: *conicity, creep_coefficients: *creep, wheel_load: *wheel_load, friction_coefficient: *friction, flange: *flange, source: *contact_source}
   # --- centre plate: the bolster follows the car body along x and y and turns under it against friction ------
   - {name: centre_plate_longitudinal, kind: spring_damper, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [1, 0, 0], stiffness: &centre_pin {kind: linear, rate: 1.0e5 kN/m, source: "estimated: centre plate and king pin, stiff"}, damping: &stiff_damping {kind: linear, rate: 100 kN s/m, source: "estimated: the damping of a stiff connection (rubber pads, friction of the jaws), so that its own fast modes decay"}}
   - {name: centre_plate_lateral, kind: spring_damper, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [0, 1, 0], stiffness: *centre_pin, damping: *stiff_damping}
@@ -116,7 +109,12 @@ channels:
     direction: [-1, 0, 0]
     unit: mm
     label: "warp: side-frame shift (left frame back)"
-  - {name: creep_front_left_lateral, kind: element_force, element: contact_front, part: lateral_left, unit: kN, label: "lateral creep force, front left wheel"}
+  - {name: wheelset_rear_lateral, kind: joint_coordinate, joint: wheelset_rear_plan, coordinate: lateral, unit: mm, label: rear wheelset lateral}
+  - {name: wheelset_rear_yaw, kind: joint_coordinate, joint: wheelset_rear_plan, coordinate: yaw, unit: mrad, label: rear wheelset yaw}
+  - {name: creep_front_left_lateral, kind: element_force, element: contact_front, part: lateral_left, unit: kN, label: "lateral force, front left wheel"}
+  - {name: creep_front_right_lateral, kind: element_force, element: contact_front, part: lateral_right, unit: kN, label: "lateral force, front right wheel"}
+  - {name: creep_front_left_longitudinal, kind: element_force, element: contact_front, part: longitudinal_left, unit: kN, label: "longitudinal creep force, front left wheel"}
+  - {name: creep_front_right_longitudinal, kind: element_force, element: contact_front, part: longitudinal_right, unit: kN, label: "longitudinal creep force, front right wheel"}
 parameter_groups:
   - name: wedges
     description: the warp resistance of the bolster ends in the side frames (friction wedges)

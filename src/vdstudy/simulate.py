@@ -13,7 +13,7 @@ import pandas as pd
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 
 from vdstudy.cases import Case
-from vdstudy.excitations import road_of
+from vdstudy.excitations import curving_of, road_of
 from vdstudy.files import atomic_write
 from vdstudy.loading import LoadedStudy
 from vdstudy.model import plausibility
@@ -129,7 +129,8 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     case = plan.resolved(case)  # a case made by hand (tests, benches) gets its speed, run length and offsets
     vehicle = scaled_vehicle(plan.loaded.vehicle_for(case.variant), case.scales)
     duration, windows, speed = case.duration, case.windows, case.speed
-    system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics, duration)
+    curving = curving_of(study.excitation)
+    system = build_system(vehicle, road_of(study.excitation), speed or 0.0, case.kinematics, duration, curving)
     sim0 = time.perf_counter()
     static = study.excitation is not None and study.excitation.kind == "static_load"
     if static:
@@ -140,7 +141,8 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
     simulation_wall = time.perf_counter() - sim0
     check_finite(times, states, state_names(system), "state")
     elements = system.forces.evaluate(times, states)  # once, for the channels, lift-off and plausibility
-    values = channel_values(system, plan.loaded.channels, times, states, q_static, elements, rates)
+    reference = q_static if curving is None else _straight_track_equilibrium(vehicle, speed, case.kinematics)
+    values = channel_values(system, plan.loaded.channels, times, states, reference, elements, rates)
     check_finite(times, np.array(list(values.values())), list(values), "channel")
     deflection, _, force = elements
     lift_off = tire_lift_off(system, times, force)
@@ -174,6 +176,12 @@ def run_case(plan: StudyPlan, case: Case) -> tuple[pd.DataFrame, dict]:
         "inputs_hash": plan.inputs_hash(case),
     }
     return histories, record
+
+
+def _straight_track_equilibrium(vehicle: Vehicle, speed: float, kinematics: str) -> np.ndarray:
+    """The static equilibrium on straight track [m, rad]: in a curve the displacement channels are taken from it,
+    so that they show the curving offsets (the curve's own equilibrium is where the run starts)."""
+    return solve_static_equilibrium(build_system(vehicle, None, speed, kinematics)).q
 
 
 def _spectral(system: VehicleSystem, q_static, study, speed, windows, lift_off: dict) -> dict:

@@ -29,10 +29,18 @@ class ElementForces:
     """The force network of a vehicle with its kinematics and the road under its tires, evaluated outside the
     diagram (post-processing, statics, spectra)."""
 
-    def __init__(self, vehicle: Vehicle, kinematics, road_input: RoadInput | None, speed: float = 0.0):
+    def __init__(
+        self,
+        vehicle: Vehicle,
+        kinematics,
+        road_input: RoadInput | None,
+        speed: float = 0.0,
+        curvature: float = 0.0,
+    ):
         """`kinematics`: a LinearizedKinematics or ExactKinematics of the vehicle's element measures;
         `road_input`: the road under the tires (vdstudy.model.road_input.RoadInput), None for a level road;
-        `speed`: the running speed [m/s] (wheel-rail creepages are relative to it)."""
+        `speed`: the running speed [m/s] (wheel-rail creepages are relative to it); `curvature`: the track's
+        [1/m] (positive: a curve to the left)."""
         elements = vehicle.force_elements
         families = [FAMILIES[e.kind] for e in elements]
         self.kinematics = kinematics
@@ -69,6 +77,7 @@ class ElementForces:
                 arguments=tuple(builder.input(j) for j in measures),
                 rates=tuple(builder.input(n + j) for j in measures),
                 speed=speed,
+                curvature=curvature,
             )
             force, internal_rates = family.force(element, inputs, builder)
             forces.extend(force if family.parts else [force])

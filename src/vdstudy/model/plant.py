@@ -45,10 +45,11 @@ class PlantModel:
         return np.zeros(3) if body == WORLD else self.body_origin[body]
 
 
-def build_plant(vehicle: Vehicle) -> PlantModel:
-    """Create and finalize the MultibodyPlant of `vehicle` (time_step = 0: continuous)."""
+def build_plant(vehicle: Vehicle, gravity=None) -> PlantModel:
+    """Create and finalize the MultibodyPlant of `vehicle` (time_step = 0: continuous); `gravity` [m/s²], the
+    gravity vector in the vehicle frame, defaults to the vehicle's g along −z (a curve tilts and adds to it)."""
     plant = MultibodyPlant(time_step=0.0)
-    plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -vehicle.gravity])
+    plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -vehicle.gravity] if gravity is None else gravity)
     origin = {}
     for body in vehicle.bodies:
         i = body.inertia

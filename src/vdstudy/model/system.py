@@ -8,6 +8,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
+from vdstudy.model.curving import Curving
 from vdstudy.model.force_diagram import add_forces, set_load_factor
 from vdstudy.model.forces import ElementForces, tire_lookup
 from vdstudy.model.kinematics import KINEMATICS, element_measures
@@ -58,18 +59,19 @@ def build_system(
     speed: float = 0.0,
     kinematics: str = "linearized",
     duration: float | None = None,
+    curving: Curving | None = None,
 ) -> VehicleSystem:
     """Build the diagram: MultibodyPlant ← force network (vdstudy.model.force_diagram) ← plant state, and the road
     model `road` (vdstudy.excitations.road_of; None: level) moving at `speed` [m/s] for `duration` [s] (default:
-    until the front axle reaches the road's `extent`)."""
+    until the front axle reaches the road's `extent`), in the curve `curving` (None: straight track)."""
     builder = DiagramBuilder()
-    plant_model = build_plant(vehicle)
+    plant_model = build_plant(vehicle, None if curving is None else curving.gravity(speed, vehicle.gravity))
     plant = builder.AddSystem(plant_model.plant)
     element_kinematics = KINEMATICS[kinematics](element_measures(vehicle, plant_model), plant_model)
     road_input = None
     if road is not None and speed > 0:
         road_input = RoadInput(road, tire_lookup(vehicle), speed, duration or road.extent / speed)
-    forces = ElementForces(vehicle, element_kinematics, road_input, speed)
+    forces = ElementForces(vehicle, element_kinematics, road_input, speed, curving.curvature if curving else 0.0)
     load_source = add_forces(builder, plant, forces)
     builder.ExportOutput(plant.get_state_output_port(), "state")
     diagram = builder.Build()

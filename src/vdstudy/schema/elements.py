@@ -161,8 +161,11 @@ class WheelRailContact(Strict):
 
     and each wheel's creep force is F = −μN g(f ξ / (μN)) per direction: linear (Kalker's f11, f22) for small
     creepage and saturating at the friction limit μN (Johnson and Vermeulen's cubic g, each direction on its own).
-    The normal forces, the gravitational stiffness and the flange contact are other elements (a tire or spring
-    for the vertical load, a lateral spring with a clearance for the flange). Its measures are the contact
+    In a curve of curvature κ (a `curve` excitation) the track under the wheelset lies κ x_c²/2 to the side and
+    turns by κ x_c at its x_c, which y and ψ are taken relative to, and ξx gains ∓bκ (the outer wheel runs the
+    longer way). `flange` adds the flanges' lateral force, a law of that relative y, to the wheel on its side (the
+    left wheel's flange meets the left rail when the wheelset is to the left). The normal forces and the
+    gravitational stiffness are other elements (a tire for the vertical load). Its measures are the contact
     points' displacements along y and x, PARTS; a channel names one with `part:` (its force: the creep force on
     the wheel along it, with the sign of a spring's, positive against the displacement).
     """
@@ -179,6 +182,11 @@ class WheelRailContact(Strict):
     creep_coefficients: CreepCoefficients
     wheel_load: Force = Field(gt=0, description="N: the static normal load of one wheel (for the friction limit)")
     friction_coefficient: float = Field(gt=0, description="μ: wheel-rail friction coefficient [-]")
+    flange: SpringLaw | None = Field(
+        default=None,
+        description="lateral force of the flanges on the wheelset vs its lateral displacement from the track centre "
+        "line (left positive), zero within the flangeway clearance",
+    )
     source: str | None = None
 
 

@@ -126,6 +126,30 @@ class StaticLoad(Strict):
     steps: int = Field(default=10, ge=1, description="load steps to full load, each solve warm-started")
 
 
+class Curve(Strict):
+    """Steady running through a circular curve of `radius`, turning to the `side`, with the outer rail raised by
+    `cant`, from the static equilibrium there; no irregularities. The vehicle frame follows the track centre
+    line: every body feels the uncompensated lateral acceleration V²/R − g·cant/rail_spacing outward, and every
+    wheel-rail contact the track's curvature under it (docs/physics.md, curving)."""
+
+    kind: Literal["curve"]
+    radius: Length = Field(gt=0, description="of the track centre line, e.g. '650 m'")
+    side: Literal["left", "right"] = Field(description="the side of the curve's centre, seen in the running direction")
+    cant: Length = Field(default=0.0, ge=0, description="the outer rail's height above the inner one, e.g. '100 mm'")
+    rail_spacing: Length = Field(
+        default=1.6, gt=0, description="distance of the rails' axes the cant is over (1.6 m for 1520 mm gauge)"
+    )
+    duration: Time
+
+    @model_validator(mode="after")
+    def _cant_and_duration(self):
+        if self.cant >= self.rail_spacing:
+            raise LocatedError(("cant",), "cant must be below rail_spacing")
+        if self.duration <= 0:
+            raise LocatedError(("duration",), "duration must be positive")
+        return self
+
+
 class Solver(Strict):
     """Drake integrator on the continuous plant: error-controlled, or fixed-step with step = max_step.
 
@@ -207,7 +231,7 @@ class StudyFields(Strict):
     vehicle: str = Field(description="vehicle file, relative to the study file")
     variant: str | None = Field(default=None, description="a variant of the vehicle file to run (e.g. a loading)")
     speed: Speed | None = Field(default=None, description="driving speed; required on an obstacle track")
-    excitation: ObstacleTrack | InitialOffset | RandomTrack | StaticLoad | None = Field(
+    excitation: ObstacleTrack | InitialOffset | RandomTrack | StaticLoad | Curve | None = Field(
         default=None, discriminator="kind", description="required except for critical_damping (its modes start it)"
     )
     channels: tuple[str, ...] = Field(default=(), description="vehicle channels to monitor (default: all)")

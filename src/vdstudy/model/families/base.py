@@ -20,6 +20,7 @@ class ElementInputs:
     arguments: tuple[Expression, ...] = ()  # every measure's s, in the order of `Family.parts`
     rates: tuple[Expression, ...] = ()  # and their ṡ
     speed: float = 0.0  # the running speed [m/s] of the case (0: at rest, statics)
+    curvature: float = 0.0  # the track's curvature [1/m] (positive: a curve to the left; 0: straight)
 
 
 @dataclass(frozen=True)

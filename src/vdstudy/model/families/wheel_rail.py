@@ -33,8 +33,10 @@ def creep_law(coefficient: float, limit: float) -> tuple[np.ndarray, np.ndarray]
 
 
 def force(element: WheelRailContact, inputs: ElementInputs, network: NetworkBuilder):
-    """T of each measure = the creep law of its creepage: ξx = u̇/V ∓ γ y/r0 (left, right),
-    ξy = ẏc/V − ψ with y the mean lateral and ψ = (u_right − u_left)/(2b) the yaw of the contact points."""
+    """T of each measure = the creep law of its creepage, ξx = u̇/V ∓ γ y/r0 ∓ bκ (left, right) and
+    ξy = ẏc/V − ψ, with y and ψ the contact points' mean lateral displacement and yaw (ψ = (u_right − u_left)/(2b))
+    relative to the track under the wheelset (curvature κ: at x_c it lies κ x_c²/2 to the side and turns by κ x_c);
+    the flange law of y adds its force to the lateral measure of the wheel on that side."""
     if inputs.speed <= 0.0:
         raise ValueError(
             f"force element {element.name!r}: a wheel-rail contact needs a running speed above 0 (its creepages "
@@ -42,20 +44,26 @@ def force(element: WheelRailContact, inputs: ElementInputs, network: NetworkBuil
         )
     lateral_left, lateral_right, longitudinal_left, longitudinal_right = inputs.arguments
     rates = dict(zip(WheelRailContact.PARTS, inputs.rates, strict=True))
-    b, r0, speed = element.contact_half_distance, element.rolling_radius, inputs.speed
-    lateral = 0.5 * (lateral_left + lateral_right)
-    yaw = (longitudinal_right - longitudinal_left) * (0.5 / b)
+    b, r0, speed, curvature = element.contact_half_distance, element.rolling_radius, inputs.speed, inputs.curvature
+    x = element.center[0]
+    lateral = 0.5 * (lateral_left + lateral_right) - 0.5 * curvature * x**2
+    yaw = (longitudinal_right - longitudinal_left) * (0.5 / b) - curvature * x
     limit = element.friction_coefficient * element.wheel_load
     longitudinal_law = creep_law(element.creep_coefficients.longitudinal, limit)
     lateral_law = creep_law(element.creep_coefficients.lateral, limit)
-    radius_term = lateral * (element.conicity / r0)
+    radius_term = lateral * (element.conicity / r0) + b * curvature
     creepages = {
         "lateral_left": (rates["lateral_left"] * (1.0 / speed) - yaw, lateral_law),
         "lateral_right": (rates["lateral_right"] * (1.0 / speed) - yaw, lateral_law),
         "longitudinal_left": (rates["longitudinal_left"] * (1.0 / speed) - radius_term, longitudinal_law),
         "longitudinal_right": (rates["longitudinal_right"] * (1.0 / speed) + radius_term, longitudinal_law),
     }
-    return tuple(network.law(creepages[part][1], creepages[part][0]) for part in WheelRailContact.PARTS), []
+    forces = {part: network.law(law, creepage) for part, (creepage, law) in creepages.items()}
+    if element.flange is not None:  # on the left wheel when the wheelset is to the left, else on the right one
+        flange = network.law(element.flange.as_table(), lateral)
+        forces["lateral_left"] = forces["lateral_left"] + network.ramp(flange)
+        forces["lateral_right"] = forces["lateral_right"] - network.ramp(-flange)
+    return tuple(forces[part] for part in WheelRailContact.PARTS), []
 
 
 FAMILY = Family(force, parts=WheelRailContact.PARTS)
