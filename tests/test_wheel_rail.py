@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from vdstudy.analysis.modal import modes
-from vdstudy.model.curving import Curving
+from vdstudy.excitations.curve import Curving
 from vdstudy.model.families.wheel_rail import creep_law, saturation
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
@@ -167,7 +167,8 @@ def test_the_flange_force_is_on_the_wheel_toward_which_the_wheelset_moved(tmp_pa
     law of its lateral position, the left none (both carry the same creep force, at rest on the same yaw)."""
     (tmp_path / "flange.csv").write_text("lateral [mm],force [kN]\n-12,-300\n-2,0\n2,0\n12,300\n")
     text = WHEELSET.read_text().replace(
-        "    friction_coefficient: 0.3\n", "    friction_coefficient: 0.3\n    flange: {kind: table, file: flange.csv}\n"
+        "    friction_coefficient: 0.3\n",
+        "    friction_coefficient: 0.3\n    flange: {kind: table, file: flange.csv}\n",
     )
     (tmp_path / "wheelset.yaml").write_text(text)
     vehicle = load_vehicle(tmp_path / "wheelset.yaml")

@@ -14,7 +14,7 @@
 # studies/bogie_18-9945_critical_speed.yaml compares the three stages.
 # Laden wagon: 23.5 t per axle. Vehicle frame: x forward, y left, z up, origin at the bogie centre on the rail plane.
 name: bogie_18-9945_running
-description: 18-9945 bogie on straight track in plan, under a car body running at constant speed; laden
+description: 18-9945 bogie running in plan under a car body at constant speed, on straight track or in a steady curve; laden
 source: "Igembayev et al. 2017 (bogie, stages); creep and contact values estimated for a 1520 mm freight wheelset"
 bodies:
   - name: bolster

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 
 @dataclass(frozen=True)
@@ -53,3 +53,17 @@ class Case:
             "accuracy": f"at accuracy {self.accuracy:.0e}, output every {self.output_step * 1e3:g} ms",
             "kinematics": "with exact kinematics",
         }[self.check]
+
+
+def variant_speed_name(variant: str, speed: float) -> str:
+    """Name of a case of one vehicle variant at one speed [m/s], e.g. 'stage1.v120' (the speed in km/h)."""
+    return f"{variant}.v{speed * 3.6:g}"
+
+
+def variant_speed_cases(baseline: Case, variants, speeds) -> list[Case]:
+    """The baseline case at every variant × speed [m/s], variants outermost (`variant_speed_name`)."""
+    return [
+        replace(baseline, name=variant_speed_name(variant, speed), variant=variant, speed=speed)
+        for variant in variants
+        for speed in speeds
+    ]

@@ -31,6 +31,7 @@ BUILT_IN = (
     "variants",
     "critical_damping",
     "critical_speed",
+    "curving",
     "sweep",
     "identification",
     "global_sensitivity",

@@ -4,8 +4,9 @@ Each module has `timing(excitation, speed [m/s], vehicle)` → (duration [s], wi
 a sentence for the report, WINDOWS (how its windows are defined, in words) and ROAD: 'module:function'
 building the road model under the contact points from the excitation (imported by simulate jobs only), or None
 for a level road; optionally `check(excitation, path, loaded study)`, the checks across the study and its
-vehicle (InputError); and `curving(excitation)`, the curve the vehicle runs through (vdstudy.model.curving), for
-an excitation that has one. Road vocabulary: a track has two wheel tracks or rails, LEFT and RIGHT (tracks.py).
+vehicle (InputError); and `curving(excitation)`, the curve the vehicle runs through
+(vdstudy.excitations.curve.Curving), for an excitation that has one. Road vocabulary: a track has two wheel
+tracks or rails, LEFT and RIGHT (tracks.py).
 """
 
 from __future__ import annotations
@@ -35,6 +36,6 @@ def road_of(excitation):
 
 
 def curving_of(excitation):
-    """The curve the vehicle runs through (vdstudy.model.curving.Curving), or None on straight track."""
+    """The curve the vehicle runs through (vdstudy.excitations.curve.Curving), or None on straight track."""
     module = excitation_module(excitation)
     return module.curving(excitation) if hasattr(module, "curving") else None

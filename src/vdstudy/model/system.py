@@ -8,7 +8,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from vdstudy.model.curving import Curving
+from vdstudy.excitations.curve import Curving
 from vdstudy.model.force_diagram import add_forces, set_load_factor
 from vdstudy.model.forces import ElementForces, tire_lookup
 from vdstudy.model.kinematics import KINEMATICS, element_measures

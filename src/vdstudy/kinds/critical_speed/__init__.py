@@ -7,10 +7,9 @@ block's check speeds from a lateral offset, whose growth or decay rate is compar
 
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 
-from vdstudy.cases import Case
+from vdstudy.cases import Case, variant_speed_cases
 from vdstudy.kinds.critical_speed.settings import CriticalSpeed
 from vdstudy.registry import StudyKind
 from vdstudy.schema.checks import check_offsets, with_variants
@@ -18,19 +17,10 @@ from vdstudy.schema.errors import InputError
 from vdstudy.schema.vehicle import JointCoordinateChannel, RelativeDisplacementChannel
 
 
-def case_name(variant: str, speed: float) -> str:
-    """Case name of one free run, e.g. 'stage1.v100' (speed in km/h)."""
-    return f"{variant}.v{speed * 3.6:g}"
-
-
 def cases(baseline: Case, loaded) -> list[Case]:
     """Every variant × check speed: a free run from the block's offsets."""
     settings = loaded.study.critical_speed
-    return [
-        replace(baseline, name=case_name(variant, speed), variant=variant, speed=speed)
-        for variant in settings.variants
-        for speed in settings.speeds
-    ]
+    return variant_speed_cases(baseline, settings.variants, settings.speeds)
 
 
 def check(path: Path, loaded):

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from vdstudy.kinds.critical_speed import case_name
+from vdstudy.cases import variant_speed_name
 from vdstudy.model.linearization import state_matrix
 from vdstudy.model.statics import solve_static_equilibrium
 from vdstudy.model.system import build_system
@@ -166,7 +166,7 @@ def free_runs_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     rows = []
     for variant, model in _models(plan).items():
         for speed in settings.speeds:
-            case = case_name(variant, speed)
+            case = variant_speed_name(variant, speed)
             histories = results / "cases" / f"{case}.parquet"
             rate, frequency, peaks = np.nan, np.nan, 0
             if histories.is_file():

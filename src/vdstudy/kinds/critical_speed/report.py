@@ -8,7 +8,7 @@ from collections.abc import Callable
 import pandas as pd
 from matplotlib.figure import Figure
 
-from vdstudy.kinds.critical_speed import case_name
+from vdstudy.cases import variant_speed_name
 from vdstudy.plan import StudyPlan
 from vdstudy.report.figures import QUANTITY
 from vdstudy.report.sections import Results, common_sections, inline_svg
@@ -40,7 +40,7 @@ def free_run_figure(plan: StudyPlan, histories: Callable[[str], pd.DataFrame], c
     axes = figure.subplots(len(settings.variants), 1, squeeze=False)[:, 0]
     for ax, variant in zip(axes, settings.variants, strict=True):
         for k, speed in enumerate(settings.speeds):
-            case = case_name(variant, speed)
+            case = variant_speed_name(variant, speed)
             if completed(case):
                 frame = histories(case)
                 ax.plot(

@@ -32,35 +32,48 @@ def creep_law(coefficient: float, limit: float) -> tuple[np.ndarray, np.ndarray]
     return u * limit / coefficient, force * limit
 
 
+def track_relative(element: WheelRailContact, arguments, curvature: float):
+    """(lateral displacement y [m], yaw ψ [rad]) of the wheelset relative to the track under it, from its measures
+    (WheelRailContact.PARTS order; numbers or network expressions): the contact points' mean lateral displacement
+    and ψ = (u_right − u_left)/(2b), less the track's κ x_c²/2 and κ x_c at the wheelset's x_c (curvature κ)."""
+    lateral_left, lateral_right, longitudinal_left, longitudinal_right = arguments
+    x = element.center[0]
+    lateral = (lateral_left + lateral_right) * 0.5 - 0.5 * curvature * x**2
+    yaw = (longitudinal_right - longitudinal_left) * (0.5 / element.contact_half_distance) - curvature * x
+    return lateral, yaw
+
+
+def creepages(element: WheelRailContact, arguments, rates, speed: float, curvature: float) -> dict:
+    """Creepage [-] of each measure (numbers or network expressions): ξx = u̇/V ∓ γ y/r0 ∓ bκ (left, right),
+    ξy = ẏc/V − ψ, with y and ψ relative to the track (`track_relative`)."""
+    lateral, yaw = track_relative(element, arguments, curvature)
+    rate = dict(zip(WheelRailContact.PARTS, rates, strict=True))
+    radius_term = lateral * (element.conicity / element.rolling_radius) + element.contact_half_distance * curvature
+    return {
+        "lateral_left": rate["lateral_left"] * (1.0 / speed) - yaw,
+        "lateral_right": rate["lateral_right"] * (1.0 / speed) - yaw,
+        "longitudinal_left": rate["longitudinal_left"] * (1.0 / speed) - radius_term,
+        "longitudinal_right": rate["longitudinal_right"] * (1.0 / speed) + radius_term,
+    }
+
+
 def force(element: WheelRailContact, inputs: ElementInputs, network: NetworkBuilder):
-    """T of each measure = the creep law of its creepage, ξx = u̇/V ∓ γ y/r0 ∓ bκ (left, right) and
-    ξy = ẏc/V − ψ, with y and ψ the contact points' mean lateral displacement and yaw (ψ = (u_right − u_left)/(2b))
-    relative to the track under the wheelset (curvature κ: at x_c it lies κ x_c²/2 to the side and turns by κ x_c);
-    the flange law of y adds its force to the lateral measure of the wheel on that side."""
+    """T of each measure = the creep law of its creepage (`creepages`); the flange law of the lateral position
+    relative to the track adds its force to the lateral measure of the wheel on that side."""
     if inputs.speed <= 0.0:
         raise ValueError(
             f"force element {element.name!r}: a wheel-rail contact needs a running speed above 0 (its creepages "
             "are relative to it); give the study a speed"
         )
-    lateral_left, lateral_right, longitudinal_left, longitudinal_right = inputs.arguments
-    rates = dict(zip(WheelRailContact.PARTS, inputs.rates, strict=True))
-    b, r0, speed, curvature = element.contact_half_distance, element.rolling_radius, inputs.speed, inputs.curvature
-    x = element.center[0]
-    lateral = 0.5 * (lateral_left + lateral_right) - 0.5 * curvature * x**2
-    yaw = (longitudinal_right - longitudinal_left) * (0.5 / b) - curvature * x
     limit = element.friction_coefficient * element.wheel_load
-    longitudinal_law = creep_law(element.creep_coefficients.longitudinal, limit)
-    lateral_law = creep_law(element.creep_coefficients.lateral, limit)
-    radius_term = lateral * (element.conicity / r0) + b * curvature
-    creepages = {
-        "lateral_left": (rates["lateral_left"] * (1.0 / speed) - yaw, lateral_law),
-        "lateral_right": (rates["lateral_right"] * (1.0 / speed) - yaw, lateral_law),
-        "longitudinal_left": (rates["longitudinal_left"] * (1.0 / speed) - radius_term, longitudinal_law),
-        "longitudinal_right": (rates["longitudinal_right"] * (1.0 / speed) + radius_term, longitudinal_law),
+    laws = {
+        "lateral": creep_law(element.creep_coefficients.lateral, limit),
+        "longitudinal": creep_law(element.creep_coefficients.longitudinal, limit),
     }
-    forces = {part: network.law(law, creepage) for part, (creepage, law) in creepages.items()}
+    creepage = creepages(element, inputs.arguments, inputs.rates, inputs.speed, inputs.curvature)
+    forces = {part: network.law(laws[part.split("_")[0]], creepage[part]) for part in WheelRailContact.PARTS}
     if element.flange is not None:  # on the left wheel when the wheelset is to the left, else on the right one
-        flange = network.law(element.flange.as_table(), lateral)
+        flange = network.law(element.flange.as_table(), track_relative(element, inputs.arguments, inputs.curvature)[0])
         forces["lateral_left"] = forces["lateral_left"] + network.ramp(flange)
         forces["lateral_right"] = forces["lateral_right"] - network.ramp(-flange)
     return tuple(forces[part] for part in WheelRailContact.PARTS), []

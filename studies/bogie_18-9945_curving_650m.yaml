@@ -1,0 +1,18 @@
+# Beyond the 2017 paper: the 18-9945 bogie, laden, in steady curving through the curve of the paper's Tables 3-4
+# (radius 650 m, 100 mm cant; Igembayev et al. 2017), in its three identification stages, at 40-120 km/h. Beside
+# bogie_18-9945_curving_350m.yaml: in the wider curve the stages' angles of attack come closer together.
+name: bogie_18-9945_curving_650m
+title: 18-9945 bogie, laden — steady curving, R = 650 m, 100 mm cant, three stages
+description: >
+  Each wheelset's lateral position and angle of attack, its wheels' lateral forces, the derailment quotient Y/Q
+  with Nadal's limit, and the work of friction in the curving equilibrium; a run in the curve from it per case.
+kind: curving
+vehicle: ../vehicles/bogie_18-9945_running.yaml
+excitation: {kind: curve, radius: 650 m, side: left, cant: 100 mm, duration: 0.5 s}
+channels: [wheelset_front_lateral, wheelset_front_yaw, warp, wheelset_rear_lateral, wheelset_rear_yaw,
+           creep_front_left_lateral, creep_front_right_lateral]
+solver: {integrator: runge_kutta3, accuracy: 1.0e-4, max_step: 2 ms, output_step: 2 ms}
+verify_kinematics: false
+curving:
+  variants: [stage1, stage2, base]
+  speeds: [40 km/h, 60 km/h, 80 km/h, 100 km/h, 120 km/h]

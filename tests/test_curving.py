@@ -1,0 +1,97 @@
+"""Curving studies (vdstudy.kinds.curving): Nadal's limit, the curving equilibrium of a wheelset against its
+hand-written balance, and the study's checks."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tests.test_wheel_rail import (
+    CONICITY,
+    F11,
+    F22,
+    LATERAL_STIFFNESS,
+    MASS,
+    R0,
+    WHEELSET,
+    YAW_STIFFNESS,
+    B,
+)
+from vdstudy.excitations.curve import Curving
+from vdstudy.kinds.curving.analysis import equilibrium_rows, nadal_limit
+from vdstudy.loading import load_study
+from vdstudy.schema.errors import InputError
+from vdstudy.schema.vehicle_file import load_vehicle
+
+
+def test_nadals_limit():
+    """(tan β − μ)/(1 + μ tan β): 0.942 at β = 60°, μ = 0.3; 1 where β = 45° + atan μ; tan β without friction."""
+    assert nadal_limit(math.radians(60), 0.3) == pytest.approx((math.sqrt(3) - 0.3) / (1 + 0.3 * math.sqrt(3)))
+    assert nadal_limit(math.radians(45) + math.atan(0.5), 0.5) == pytest.approx(1.0)
+    assert nadal_limit(math.radians(70), 0.0) == pytest.approx(math.tan(math.radians(70)))
+
+
+def test_the_curving_equilibrium_of_a_wheelset_is_its_hand_written_balance():
+    """A gentle curve (creepages in the linear band): y, ψ from k_y y − 2 f22 ψ = m a_y and
+    k_ψ ψ + 2 f11 b (γ y / r0 + b κ) = 0; each wheel's Y = f22 ξy = −f22 ψ; the work of friction
+    Σ f ξ² = 2 f22 ψ² + 2 f11 (γ y / r0 + b κ)²; Y/Q of the outer (right) wheel, negative here."""
+    curving, speed = Curving(1 / 10e3, math.asin(0.005 / 1.6)), 10.0
+    lateral_acceleration = curving.gravity(speed, 9.81)[1]
+    stiffness = np.array([[LATERAL_STIFFNESS, -2 * F22], [2 * F11 * B * CONICITY / R0, YAW_STIFFNESS]])
+    y, yaw = np.linalg.solve(stiffness, [MASS * lateral_acceleration, -2 * F11 * B**2 * curving.curvature])
+    (row,) = equilibrium_rows(load_vehicle(WHEELSET), speed, curving, math.radians(60))
+    assert y < 0  # outward
+    assert row["lateral_mm"] == pytest.approx(1e3 * y, rel=1e-6)
+    assert row["angle_of_attack_mrad"] == pytest.approx(1e3 * yaw, rel=1e-6)
+    assert row["Y_left_kN"] == pytest.approx(-F22 * yaw / 1e3, rel=1e-6)
+    assert row["Y_right_kN"] == pytest.approx(F22 * yaw / 1e3, rel=1e-6)
+    assert row["derailment_quotient"] == pytest.approx(F22 * yaw / 115e3, rel=1e-6)
+    longitudinal = CONICITY * y / R0 + B * curving.curvature
+    assert row["friction_work_N"] == pytest.approx(2 * F22 * yaw**2 + 2 * F11 * longitudinal**2, rel=1e-6)
+    assert row["derailment_quotient"] < 0 and row["safety_factor"] == math.inf  # creep pulls the outer wheel out
+
+
+STUDY = f"""
+name: wheelset_curving
+title: a wheelset in a curve
+kind: curving
+vehicle: {WHEELSET}
+excitation: {{kind: curve, radius: 650 m, side: left, cant: 100 mm, duration: 0.2 s}}
+curving: {{variants: [base, soft], speeds: [40 km/h, 80 km/h]}}
+"""
+
+
+def test_a_curving_study_plans_every_variant_and_speed(tmp_path):
+    (tmp_path / "study.yaml").write_text(STUDY)
+    from vdstudy.plan import make_plan
+
+    plan = make_plan(tmp_path / "study.yaml")
+    assert [c.name for c in plan.cases if c.check is None] == ["base.v40", "base.v80", "soft.v40", "soft.v80"]
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "fragment"),
+    [
+        (
+            "excitation: {kind: curve, radius: 650 m, side: left, cant: 100 mm, duration: 0.2 s}",
+            "excitation: {kind: initial_offset, duration: 1 s, "
+            "offsets: [{joint: wheelset_plan, coordinate: lateral, offset: 1 mm}]}",
+            "excitation: a curving study runs through a curve",
+        ),
+        ("cant: 100 mm", "cant: 2 m", "cant must be below rail_spacing"),
+        ("variants: [base, soft]", "variants: [base, hard]", "curving.variants[1]: 'hard' is not a variant"),
+        (
+            "speeds: [40 km/h, 80 km/h]",
+            "speeds: [80 km/h, 40 km/h]",
+            "speeds must be positive, distinct and increasing",
+        ),
+    ],
+)
+def test_bad_curving_studies_name_the_key(tmp_path, old, new, fragment):
+    assert old in STUDY
+    (tmp_path / "study.yaml").write_text(STUDY.replace(old, new))
+    with pytest.raises(InputError) as caught:
+        load_study(tmp_path / "study.yaml")
+    assert str(tmp_path / "study.yaml") in str(caught.value) and fragment in str(caught.value), str(caught.value)
