@@ -4,8 +4,10 @@ hand-written balance, and the study's checks."""
 from __future__ import annotations
 
 import math
+import subprocess
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from tests.test_wheel_rail import (
@@ -19,6 +21,7 @@ from tests.test_wheel_rail import (
     YAW_STIFFNESS,
     B,
 )
+from tests.workflow import LOCAL, SNAKEMAKE
 from vdstudy.excitations.curve import Curving
 from vdstudy.kinds.curving.analysis import equilibrium_rows, nadal_limit
 from vdstudy.loading import load_study
@@ -95,3 +98,24 @@ def test_bad_curving_studies_name_the_key(tmp_path, old, new, fragment):
     with pytest.raises(InputError) as caught:
         load_study(tmp_path / "study.yaml")
     assert str(tmp_path / "study.yaml") in str(caught.value) and fragment in str(caught.value), str(caught.value)
+
+
+@pytest.mark.slow
+def test_the_workflow_tabulates_the_curving_and_runs_each_case_in_the_curve(tmp_path):
+    (tmp_path / "study.yaml").write_text(STUDY)
+    command = [*SNAKEMAKE, *LOCAL, "--config", "studies=study.yaml"]
+    result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-4000:] + result.stderr[-4000:]
+    out = tmp_path / "results/wheelset_curving"
+    table = pd.read_csv(out / "curving.csv")
+    assert list(table["variant"]) == ["base", "base", "soft", "soft"] and (table["run"] == "complete").all()
+    vehicle = load_vehicle(WHEELSET)
+    curving = Curving(1 / 650.0, math.asin(0.1 / 1.6))
+    (expected,) = equilibrium_rows(vehicle, 80 / 3.6, curving, math.radians(60))
+    assert table.iloc[1]["angle_of_attack_mrad"] == pytest.approx(expected["angle_of_attack_mrad"], rel=1e-5)
+    # the run holds the equilibrium: its lateral channel (from the straight-track equilibrium) stays at the offset
+    extremes = pd.read_csv(out / "extremes.csv").set_index(["case", "channel"])
+    held = extremes.loc[("base.v80", "lateral")]
+    assert held["min"] == pytest.approx(expected["lateral_mm"], abs=1e-3) and held["max"] - held["min"] < 1e-3
+    html = (out / "report.html").read_text()
+    assert "Table 1. Curving equilibrium per variant, speed and wheelset." in html and "<svg" in html
