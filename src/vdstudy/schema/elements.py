@@ -1,5 +1,6 @@
 """Force elements of a vehicle file: springs, dampers, tires, joint springs, dampers in series with bushings,
-applied loads, wheel-rail contacts; each with its attachment and its force laws (vdstudy.schema.characteristics)."""
+applied loads, wheel-rail contacts, spring sets with friction wedges; each with its attachment and its force laws
+(vdstudy.schema.characteristics)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,17 @@ from pydantic import Discriminator, Field, model_validator
 
 from vdstudy.schema.characteristics import DamperLaw, SpringLaw, TorsionalDamperLaw, TorsionalSpringLaw
 from vdstudy.schema.joints import Coordinate
-from vdstudy.schema.quantities import Direction, Force, ForceVector, Length, Position, Strict, TorqueVector
+from vdstudy.schema.quantities import (
+    Angle,
+    Damping,
+    Direction,
+    Force,
+    ForceVector,
+    Length,
+    Position,
+    Strict,
+    TorqueVector,
+)
 
 
 class Attachment(Strict):
@@ -141,6 +152,37 @@ class AppliedLoad(Strict):
         return self
 
 
+class FrictionWedge(TwoPointElement):
+    """A spring set with friction wedges (the 18-100 bogie's central suspension): the set's spring law plus a dry
+    friction force whose normal load follows the spring load through the wedge angle.
+
+    The wedge springs carry the share `wedge_spring_share` of the set's compressive force P; a wedge with its
+    inclined face at `wedge_angle` α to the vertical presses its vertical face on the side-frame column with
+    N = s P / tan α, so the friction limit is F = μ N = φ P, φ = μ s / tan α (the friction on the inclined face
+    left out). The friction force is clamp(c ṡ, −F, F): a damper of `sticking_damping` c while |c ṡ| < F, Coulomb
+    friction beyond, the regularisation the integrator needs. Driven by s = A sin ωt about a load P it dissipates
+    4 F A (1 − r²/6 + …) per cycle, r = F / (c A ω) (docs/physics.md).
+    """
+
+    kind: Literal["friction_wedge"]
+    stiffness: SpringLaw = Field(description="the spring set's force against its deflection (tension positive)")
+    friction_coefficient: float = Field(gt=0, description="μ between wedge and side-frame column [-]")
+    wedge_angle: Angle = Field(description="α, the inclined face's angle to the vertical, e.g. '45 deg'")
+    wedge_spring_share: float = Field(default=1.0, gt=0, le=1, description="s, the share of P on the wedge springs")
+    sticking_damping: Damping = Field(gt=0, description="c of the regularisation, e.g. '2000 kN s/m'")
+
+    @model_validator(mode="after")
+    def _angle(self):
+        if not 0 < self.wedge_angle < np.pi / 2:
+            raise ValueError("wedge_angle must lie between 0 and 90 deg")
+        return self
+
+    @property
+    def friction_ratio(self) -> float:
+        """φ = μ s / tan α: the friction limit per unit compressive spring force [-]."""
+        return self.friction_coefficient * self.wedge_spring_share / np.tan(self.wedge_angle)
+
+
 class CreepCoefficients(Strict):
     """Kalker's linear creep coefficients of one wheel: creep force per unit creepage [N]."""
 
@@ -198,6 +240,7 @@ ForceElement = Annotated[
     | TireContact
     | JointSpring
     | AppliedLoad
-    | WheelRailContact,
+    | WheelRailContact
+    | FrictionWedge,
     Discriminator("kind"),
 ]

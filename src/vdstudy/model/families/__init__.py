@@ -14,7 +14,7 @@ import importlib
 
 from vdstudy.model.families.base import ElementInputs, Family
 
-MODULES = ("two_laws", "tire", "damper_behind_bushing", "applied_load", "wheel_rail")
+MODULES = ("two_laws", "tire", "damper_behind_bushing", "applied_load", "wheel_rail", "friction_wedge")
 
 
 def _families() -> dict[str, Family]:
