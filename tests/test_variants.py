@@ -206,3 +206,31 @@ def test_a_variant_can_change_a_body_like_a_loading(write_yaml):
     laden = load_vehicle(write_yaml("quarter_car.yaml", data), "laden")
     assert laden.body("sprung_mass").mass == pytest.approx(400.0)
     assert laden.body("unsprung_mass").mass == pytest.approx(35.0)
+
+
+def test_variants_combine_in_order(write_yaml):
+    """'laden+soft': the loading's body and the damper variant's element, a later override of the same key winning,
+    removals together; an unknown part is named."""
+    data = yaml.safe_load((ROOT / "vehicles/quarter_car.yaml").read_text())
+    soft = {"stiffness": {"kind": "linear", "rate": "9 kN/m"}}
+    data["variants"] = [
+        {"name": "laden", "bodies": {"sprung_mass": {"mass": "400 kg"}}},
+        {"name": "soft", "elements": {"suspension": soft}},
+        {"name": "softer", "elements": {"suspension": {"stiffness": {"kind": "linear", "rate": "5 kN/m"}}}},
+    ]
+    path = write_yaml("quarter_car.yaml", data)
+    both = load_vehicle(path, "laden+soft")
+    assert both.body("sprung_mass").mass == pytest.approx(400.0)
+    assert both.element("suspension").stiffness.rate == pytest.approx(9000.0)
+    assert both.name.endswith(":laden+soft")
+    assert load_vehicle(path, "soft+softer").element("suspension").stiffness.rate == pytest.approx(5000.0)
+    with pytest.raises(InputError, match="there is no variant 'heavy'"):
+        load_vehicle(path, "laden+heavy")
+
+
+def test_the_platform_combines_a_loading_with_the_18_100_bogie():
+    vehicle = load_vehicle(ROOT / "vehicles/container_platform_18-9945.yaml", "laden+bogie_18_100")
+    wedges = [e for e in vehicle.force_elements if e.kind == "friction_wedge"]
+    assert len(wedges) == 4 and not any(e.kind == "damper" for e in vehicle.force_elements)
+    assert vehicle.body("car_body").mass == pytest.approx(85200.0)
+    assert wedges[0].friction_ratio == pytest.approx(0.1, rel=0.01)  # the 18-100's relative friction

@@ -282,3 +282,22 @@ variants:
         center_of_mass: [-10.425 m, 0 m, 2.354 m]
         inertia: {ixx: 109800 kg m^2, iyy: 4357000 kg m^2, izz: 4337000 kg m^2}
         source: "estimated: frame 14.2 t + 71.0 t payload, up to the 23.5 t axle load of 1520 mm freight cars"
+  - name: bogie_18_100
+    description: on 18-100 bogies, friction wedges in the spring sets in place of the vertical viscous dampers (combine with a loading, e.g. laden+bogie_18_100)
+    source: >-
+      Igembayev et al. 2017 (the standard 18-100 bogie beside the 18-9945); the wedges estimated: mu 0.3, 45 deg,
+      a third of the set's force on the wedge springs, so the friction is 0.1 of the spring load (the relative
+      friction of 18-100 wedge dampers is commonly put at 0.08-0.13); sticking damping 3000 kN s/m, a slip
+      velocity of 1-6 mm/s from the empty to the laden car
+    elements:
+      spring_set_front_left: &wedge_set
+        kind: friction_wedge
+        stiffness: {kind: linear, rate: 2935 kN/m}
+        friction_coefficient: 0.3
+        wedge_angle: 45 deg
+        wedge_spring_share: 0.333
+        sticking_damping: 3000 kN s/m
+      spring_set_front_right: *wedge_set
+      spring_set_rear_left: *wedge_set
+      spring_set_rear_right: *wedge_set
+    remove: [vertical_damper_front_left, vertical_damper_front_right, vertical_damper_rear_left, vertical_damper_rear_right]

@@ -12,19 +12,21 @@ from pathlib import Path
 
 from vdstudy.schema.errors import InputError
 from vdstudy.schema.joints import is_rotation, joint_coordinates
-from vdstudy.schema.vehicle_file import BASE_VARIANT, load_vehicle
+from vdstudy.schema.vehicle_file import BASE_VARIANT, COMBINE, combined_variant, load_vehicle
 from vdstudy.units import UnitError, to_si
 
 
 def with_variants(path: Path, loaded, names, key: str, groups=()):
     """The study with the vehicle variants it runs loaded (each name a variant of the vehicle file or 'base');
     each must keep the monitored channels' elements and those of the parameter `groups` the study scales."""
-    known = {v.name for v in loaded.vehicle.variants} | {BASE_VARIANT}
+    known = {v.name for v in loaded.vehicle.variants}
     for i, name in enumerate(names):
         where = key if key.endswith("variant") else f"{key}[{i}]"
-        if name not in known:
+        unknown = [part for part in name.split(COMBINE) if part not in known] if name != BASE_VARIANT else []
+        if unknown:
             raise InputError(
-                f"{path}: {where}: {name!r} is not a variant of {loaded.vehicle_path} (it has {sorted(known)})"
+                f"{path}: {where}: {unknown[0]!r} is not a variant of {loaded.vehicle_path} (it has "
+                f"{sorted(known | {BASE_VARIANT})}; join variants with '{COMBINE}')"
             )
         check_variant_keeps(path, loaded, name, where, groups)
     variants = {name: load_vehicle(loaded.vehicle_path, name) for name in names if name != BASE_VARIANT}
@@ -35,7 +37,7 @@ def check_variant_keeps(path: Path, loaded, variant: str, key: str, groups=()) -
     """The monitored channels and the scaled parameter `groups` keep their force elements in `variant`."""
     if variant == BASE_VARIANT:
         return
-    removed = set(next(v for v in loaded.vehicle.variants if v.name == variant).remove)
+    removed = set(combined_variant(loaded.vehicle, variant).remove)
     members = {g.name: [m.element for m in g.members] for g in loaded.vehicle.parameter_groups}
     needs = [(f"channel {c!r}", [getattr(loaded.vehicle.channel(c), "element", None)]) for c in loaded.channels]
     needs += [(f"parameter group {g!r}", members.get(g, [])) for g in groups]

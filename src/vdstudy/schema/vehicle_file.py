@@ -7,22 +7,43 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from vdstudy.schema.errors import InputError, error_lines, read_yaml, validate_file
-from vdstudy.schema.vehicle import Vehicle
+from vdstudy.schema.vehicle import Vehicle, VehicleVariant
 
 BASE_VARIANT = "base"  # in a variants study: the vehicle file as it is
+COMBINE = "+"  # 'laden+bogie_18_100': the variants applied one after the other
+
+
+def combined_variant(vehicle: Vehicle, name: str, path: Path | str = "") -> VehicleVariant:
+    """The variant `name` of `vehicle`, or the variants joined by COMBINE applied in order as one: their element
+    and body overrides merged key by key (a later one wins), their removals together."""
+    variants = {v.name: v for v in vehicle.variants}
+    parts = name.split(COMBINE)
+    for part in parts:
+        if part not in variants:
+            raise InputError(f"{path}: variants: there is no variant {part!r} (there are {sorted(variants)})")
+    if len(parts) == 1:
+        return variants[name]
+    elements, bodies, remove = {}, {}, []
+    for variant in (variants[part] for part in parts):
+        for key, override in variant.elements.items():
+            elements[key] = {**elements.get(key, {}), **override}
+        for key, override in variant.bodies.items():
+            bodies[key] = {**bodies.get(key, {}), **override}
+        remove += [r for r in variant.remove if r not in remove]
+    return VehicleVariant(name=name, elements=elements, bodies=bodies, remove=tuple(remove))
 
 
 def load_vehicle(path: str | Path, variant: str | None = None) -> Vehicle:
-    """Load a vehicle file (every variant is validated too) or one of its variants; tables relative to it."""
+    """Load a vehicle file (every variant is validated too) or one of its variants, or several joined by COMBINE
+    ('laden+bogie_18_100'); tables relative to it."""
     path = Path(path)
     data = read_yaml(path)
     vehicle = validate_file(Vehicle, path, data)
-    variants = {v.name: v for v in vehicle.variants}
-    if variant is not None and variant not in variants:
-        raise InputError(f"{path}: variants: there is no variant {variant!r} (there are {sorted(variants)})")
-    chosen = {variant: variants[variant]} if variant is not None else variants
-    loaded = {name: _validate_variant(path, data, vehicle, v) for name, v in chosen.items()}
-    return loaded[variant] if variant is not None else vehicle
+    if variant is not None:
+        return _validate_variant(path, data, vehicle, combined_variant(vehicle, variant, path))
+    for v in vehicle.variants:
+        _validate_variant(path, data, vehicle, v)
+    return vehicle
 
 
 _GEOMETRY_KEYS = ("name", "a", "b", "direction", "body", "wheel_center", "source")
