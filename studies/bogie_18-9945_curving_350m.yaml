@@ -1,7 +1,7 @@
 # Beyond the 2017 paper: the 18-9945 bogie, laden, in steady curving through the paper's tighter curve (radius
 # 350 m, 100 mm cant; Igembayev et al. 2017 ran their wagons through curves of 350 m and 650 m), in its three
 # identification stages, at 40-120 km/h. A warp-stiff bogie steers its wheelsets: with leashes and diagonal ties
-# (stage 3, the file itself) the leading wheelset's angle of attack is about a third of stage 1's.
+# (stage 3, the file itself) the leading wheelset's angle of attack at 40 km/h is about a third of stage 1's.
 name: bogie_18-9945_curving_350m
 title: 18-9945 bogie, laden — steady curving, R = 350 m, 100 mm cant, three stages
 description: >

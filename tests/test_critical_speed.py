@@ -13,7 +13,7 @@ from scipy.optimize import brentq
 from tests.conftest import ROOT
 from tests.test_wheel_rail import WHEELSET, hand_state_matrix
 from tests.workflow import LOCAL, SNAKEMAKE
-from vdstudy.kinds.critical_speed.analysis import SpeedDependence, critical_speed, growth_rate
+from vdstudy.kinds.critical_speed.analysis import SpeedDependence, critical_speed, growth_rate, unstable_bands
 from vdstudy.loading import load_study
 from vdstudy.schema.errors import InputError
 from vdstudy.schema.vehicle_file import load_vehicle
@@ -92,6 +92,7 @@ def test_the_workflow_finds_the_critical_speed_and_its_free_runs_agree_with_the_
             "critical_speed.channel: 'lateral_creep_left' must be a displacement",
         ),
         (("channel: lateral\n", "channel: pitch\n"), "critical_speed.channel: 'pitch' is not monitored"),
+        (("channel: lateral\n", "channel: yaw\n"), "critical_speed.channel: 'yaw' must be a displacement"),
         (("variants: [base, soft]", "variants: [base, hard]"), "critical_speed.variants[1]: 'hard' is not a variant"),
         (("search: [100 km/h, 800 km/h]", "search: [800 km/h, 100 km/h]"), "search must be two increasing speeds"),
         (("offset: 0.1 mm}", "offset: 0.1 mm}, {joint: axle, offset: 1 mm}"), "critical_speed.offsets"),
@@ -105,3 +106,24 @@ def test_bad_critical_speed_blocks_name_the_key(tmp_path, replace, fragment):
     with pytest.raises(InputError) as caught:
         load_study(study)
     assert str(study) in str(caught.value) and fragment in str(caught.value), str(caught.value)
+
+
+class BandedModel:
+    """A stand-in for SpeedDependence: an oscillation growing between 2 and 4 m/s and above 7 m/s."""
+
+    def least_damped(self, speed: float) -> complex:
+        growth = -(speed - 2.0) * (speed - 4.0) if speed < 5.5 else speed - 7.0
+        return complex(growth, 10.0)
+
+    def growing(self, speed: float) -> bool:
+        return self.least_damped(speed).real > 0.0
+
+
+def test_every_band_of_unstable_speeds_is_found_and_its_ends_bisected():
+    bands = unstable_bands(BandedModel(), 1.0, 10.0, 1e-6)
+    assert len(bands) == 2
+    np.testing.assert_allclose(bands[0], [2.0, 4.0], atol=1e-6)
+    assert bands[1][0] == pytest.approx(7.0, abs=1e-6) and np.isnan(bands[1][1])  # to the search's end
+    speed, _, note = critical_speed(BandedModel(), 1.0, 10.0, 1e-6)
+    assert speed == pytest.approx(2.0, abs=1e-6)
+    assert note.startswith("unstable 7.2-14.4 km/h") and "25.2-36+ km/h" in note

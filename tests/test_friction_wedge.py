@@ -45,29 +45,36 @@ def vehicle(tmp_path, text: str = VEHICLE):
     return load_vehicle(tmp_path / "vehicle.yaml")
 
 
-def test_a_driven_wedge_dissipates_four_times_friction_times_amplitude_per_cycle(tmp_path):
+@pytest.mark.parametrize("regularisation", [1e-3, 0.3])  # r = F / (c A ω): a stiff and a soft regularisation
+def test_a_driven_wedge_dissipates_four_times_friction_times_amplitude_per_cycle(tmp_path, regularisation):
     """s = s0 + A sin ωt about a compression s0: the spring's work cancels over the cycle and the friction's is
-    ∮ clamp(c ṡ, −F(s), F(s)) ds with F = φ k (−s): 4 F(s0) A less the regularisation's r²/6 (r = F/(c A ω)),
-    computed here by quadrature of the law itself, and within 1e-4 of 4 F A."""
-    forces = build_system(vehicle(tmp_path)).forces
+    ∮ clamp(c ṡ, −F(s), F(s)) ds with F = φ k (−s). Closed form: 4 F(s0) A (1 − r² (1 + 3ε²) / 6), the
+    regularisation taking r²/6 at each turning point, where the friction is F (1 ± ε), ε = A / |s0|; the
+    quadrature of the law by hand agrees with the network to 1e-9."""
     s0, amplitude, omega = -0.04, 0.01, 2 * math.pi * 2.0
-    t = np.linspace(0.0, 2 * math.pi / omega, 200_001)
+    friction = PHI * STIFFNESS * (-s0)
+    sticking = friction / (regularisation * amplitude * omega)
+    text = VEHICLE.replace(f"sticking_damping: {STICKING / 1e3} kN s/m", f"sticking_damping: {sticking / 1e3} kN s/m")
+    forces = build_system(vehicle(tmp_path, text)).forces
+    t = np.linspace(0.0, 2 * math.pi / omega, 400_001)
     s, rate = s0 + amplitude * np.sin(omega * t), amplitude * omega * np.cos(omega * t)
     e = np.vstack([s, rate, np.ones_like(t)])  # inputs [s; ṡ; λ]
-    force = forces.network.evaluate(e)[0]
-    work = np.trapezoid(force * rate, t)
+    work = np.trapezoid(forces.network.evaluate(e)[0] * rate, t)
     limit = PHI * STIFFNESS * np.maximum(-s, 0.0)
-    by_hand = np.trapezoid((STIFFNESS * s + np.clip(STICKING * rate, -limit, limit)) * rate, t)
-    coulomb = 4 * PHI * STIFFNESS * (-s0) * amplitude
+    by_hand = np.trapezoid((STIFFNESS * s + np.clip(sticking * rate, -limit, limit)) * rate, t)
     assert work == pytest.approx(by_hand, rel=1e-9)
-    r = PHI * STIFFNESS * (-s0) / (STICKING * amplitude * omega)
-    assert work == pytest.approx(coulomb * (1 - r**2 / 6), rel=1e-4)
-    assert abs(work / coulomb - 1) < 1e-4  # the regularisation's share here
+    coulomb = 4 * friction * amplitude
+    epsilon = amplitude / -s0
+    expected = coulomb * (1 - regularisation**2 * (1 + 3 * epsilon**2) / 6)
+    assert work == pytest.approx(expected, rel=2e-4)  # measured 7e-5 at r = 0.3 (the r⁴ terms)
+    if regularisation > 0.1:
+        assert work < 0.985 * coulomb  # the regularisation's share is there, 1.8 % at r = 0.3
 
 
 def test_a_mass_on_a_wedge_spring_set_decays_linearly_by_four_friction_over_stiffness_per_cycle(tmp_path, write_yaml):
     """Coulomb decay: each cycle loses 4 F / k of amplitude, F = φ m g (the friction at the static load; the load
-    swings by ±k A around it, which cancels over a cycle to first order), and the motion stops within F / k."""
+    swings by ±k A around it, which cancels over a cycle to first order), and the motion stops within F / k,
+    where the regularisation lets it creep no faster than F / c."""
     (tmp_path / "vehicle.yaml").write_text(VEHICLE)
     study = write_yaml(
         "study.yaml",
@@ -77,8 +84,8 @@ def test_a_mass_on_a_wedge_spring_set_decays_linearly_by_four_friction_over_stif
             "vehicle": str(tmp_path / "vehicle.yaml"),
             "excitation": {
                 "kind": "initial_offset",
-                "offsets": [{"joint": "guide", "offset": "5 mm"}],
-                "duration": "2 s",
+                "offsets": [{"joint": "guide", "offset": "6 mm"}],
+                "duration": "1.5 s",
             },
             "solver": {"accuracy": 1e-7, "max_step": "0.2 ms", "output_step": "0.2 ms"},
             "verify_accuracy": False,
@@ -88,13 +95,15 @@ def test_a_mass_on_a_wedge_spring_set_decays_linearly_by_four_friction_over_stif
     plan = make_plan(study)
     histories, record = run_case(plan, plan.cases[0])
     assert record["status"] == "complete"
-    x = histories["bounce"].to_numpy() / 1e3
-    x = x - x[-1]  # about where it sticks
+    time, x = histories["time_s"].to_numpy(), histories["bounce"].to_numpy() / 1e3  # from the spring's equilibrium
     period = 2 * math.pi * math.sqrt(MASS / STIFFNESS)
-    peaks = [x[int(round(k * period / 2e-4))] for k in range(4)]  # the maxima a period apart
+    peaks = [np.interp(k * period, time, x) - x[-1] for k in range(4)]  # the maxima a period apart
     step = 4 * PHI * MASS * G / STIFFNESS
     np.testing.assert_allclose(-np.diff(peaks), step, rtol=0.03)
-    assert abs(x[-1]) <= PHI * MASS * G / STIFFNESS
+    friction = PHI * MASS * G
+    last = x[time >= 1.2]  # stuck over the last 0.3 s: creeping below the slip velocity F / c …
+    assert np.ptp(last) <= friction / STICKING * 0.3
+    assert abs(x[-1]) <= friction / STIFFNESS  # … within F / k of the spring's equilibrium
 
 
 @pytest.mark.parametrize(

@@ -226,6 +226,19 @@ def test_variants_combine_in_order(write_yaml):
     assert load_vehicle(path, "soft+softer").element("suspension").stiffness.rate == pytest.approx(5000.0)
     with pytest.raises(InputError, match="there is no variant 'heavy'"):
         load_vehicle(path, "laden+heavy")
+    data["variants"] += [
+        {"name": "rigid", "remove": ["tire"]},
+        {"name": "damped", "elements": {"tire": {"damping": {"kind": "linear", "rate": "2 kN s/m"}}}},
+    ]
+    path = write_yaml("quarter_car.yaml", data)
+    with pytest.raises(
+        InputError, match="variant 'rigid\\+damped': 'damped' overrides force element 'tire', which an earlier"
+    ):
+        load_vehicle(path, "rigid+damped")
+    assert load_vehicle(path, "damped+rigid").name.endswith(":damped+rigid")  # removed after its override: fine
+    data["variants"] = [{"name": "a+b", "bodies": {"sprung_mass": {"mass": "400 kg"}}}]
+    with pytest.raises(InputError, match="variant name 'a\\+b' must be made of letters, digits and _ . -"):
+        load_vehicle(write_yaml("quarter_car.yaml", data))
 
 
 def test_the_platform_combines_a_loading_with_the_18_100_bogie():

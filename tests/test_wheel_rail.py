@@ -126,27 +126,29 @@ def curving_equilibrium(vehicle, speed: float, curving: Curving) -> np.ndarray:
 
 
 @pytest.mark.parametrize("side", [1.0, -1.0])
-def test_a_wheelset_free_in_plan_takes_the_pure_rolling_line_of_a_curve(side, tmp_path):
-    """Held along x only: the rolling-radius difference carries it round, y = −b r0 κ / γ (outward); the
-    uncompensated lateral acceleration a_y is taken by lateral creep alone, 2 f22 ψ = −m a_y."""
+@pytest.mark.parametrize("x", [0.0, 2.0])  # the wheelset at the frame's origin, and 2 m ahead of it
+def test_a_wheelset_free_in_plan_takes_the_pure_rolling_line_of_a_curve(side, x, tmp_path):
+    """Held along x only: the rolling-radius difference carries it round, y − κx²/2 = −b r0 κ / γ (outward of the
+    track under it, which lies κx²/2 to the side at x); the uncompensated lateral acceleration a_y is taken by
+    lateral creep alone, 2 f22 (ψ − κx) = −m a_y (the track turned by κx there)."""
     lines = WHEELSET.read_text().split("variants:")[0].splitlines()
     held = (
         "  - {name: hold, kind: spring, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: wheelset, point: "
         "[0 m, 0 m, 0.475 m]}, direction: [1, 0, 0], stiffness: {kind: linear, rate: 4000 kN/m}}"
     )
     text = "\n".join(held if line.startswith("  - {name: primary_lateral_left") else line for line in lines)
-    (tmp_path / "free.yaml").write_text(
-        "\n".join(line for line in text.splitlines() if not line.startswith("  - {name: primary_"))
-    )
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("  - {name: primary_"))
+    (tmp_path / "free.yaml").write_text(text.replace("[0 m, 0 m, 0.475 m]", f"[{x} m, 0 m, 0.475 m]"))
     free = load_vehicle(tmp_path / "free.yaml")
     assert [e.kind for e in free.force_elements] == ["wheel_rail_contact", "spring"]
+    assert free.force_elements[0].center[0] == x
     curvature, speed = side / 650.0, 10.0  # creepages within the creep law's linear band (u < 0.01)
     for cant in (0.0, 0.02, 0.05):  # an uncompensated acceleration outward, then inward (balanced at 0.025 m)
         curving = Curving(curvature, np.arcsin(cant / 1.6))
         lateral_acceleration = curving.gravity(speed, 9.81)[1]
         _, y, yaw = curving_equilibrium(free, speed, curving)
-        assert y == pytest.approx(-B * R0 * curvature / CONICITY, rel=1e-6)
-        assert yaw == pytest.approx(-MASS * lateral_acceleration / (2 * F22), rel=1e-6, abs=1e-12)
+        assert y - curvature * x**2 / 2 == pytest.approx(-B * R0 * curvature / CONICITY, rel=1e-6)
+        assert yaw - curvature * x == pytest.approx(-MASS * lateral_acceleration / (2 * F22), rel=1e-6, abs=1e-12)
 
 
 def test_a_wheelset_on_its_primary_suspension_in_a_curve_solves_the_hand_written_balance():
@@ -183,3 +185,11 @@ def test_the_flange_force_is_on_the_wheel_toward_which_the_wheelset_moved(tmp_pa
     assert force[left, 0] - force[right, 0] == pytest.approx(-flange, rel=1e-9)
     without = build_system(load_vehicle(WHEELSET), None, 25.0, curving=curving)
     assert solve_static_equilibrium(without).q[1] < y  # without the flange it runs further out
+
+
+def test_a_contact_on_a_body_that_does_not_exist_names_it(tmp_path):
+    (tmp_path / "wheelset.yaml").write_text(
+        WHEELSET.read_text().replace("    body: wheelset\n", "    body: wheelsett\n")
+    )
+    with pytest.raises(InputError, match=r"force_elements\[0\]\.body: force element 'contact': body 'wheelsett' does"):
+        load_vehicle(tmp_path / "wheelset.yaml")

@@ -1,7 +1,8 @@
 # The 18-9945 three-piece freight bogie running on straight track, in plan: the hunting (critical speed) model.
-# Same bogie as the bench model (bogie_18-9945_plan.yaml, Igembayev et al. 2017, Table 1), now under a car body
-# that runs straight at the study's speed (the world of this model): the bolster follows it through the centre
-# plate and turns under it against the friction of centre plate and side bearers (a linear yaw damper). The side frames and wheelsets move in plan (planar joints); the wheels roll
+# Same bogie as the bench model (bogie_18-9945_plan.yaml, Igembayev et al. 2017, Table 1), now running at the
+# study's speed in a frame that follows the track (the world of this model) under the share of the laden car body
+# that rests on it (42 t, free to sway sideways, its yaw held): the bolster follows the car body through the
+# centre plate and turns under it against the friction of centre plate and side bearers (a linear yaw damper). The side frames and wheelsets move in plan (planar joints); the wheels roll
 # on the rails through wheel-rail contacts (Kalker's linear creep, Johnson-Vermeulen saturation) whose flanges
 # meet the rails beyond the flangeway clearance.
 # - spring sets: between bolster end and side frame, a lateral (shear) spring and a stiff longitudinal one;
@@ -17,6 +18,14 @@ name: bogie_18-9945_running
 description: 18-9945 bogie running in plan under a car body at constant speed, on straight track or in a steady curve; laden
 source: "Igembayev et al. 2017 (bogie, stages); creep and contact values estimated for a 1520 mm freight wheelset"
 bodies:
+  - name: car_body_share
+    mass: 42000 kg
+    center_of_mass: [0 m, 0 m, 0.475 m]
+    inertia: {ixx: 50000 kg m^2, iyy: 50000 kg m^2, izz: 50000 kg m^2}
+    source: >-
+      estimated: the part of the laden car (94 t gross) that rests on this bogie, less the bogie itself (about
+      4.7 t): 42 t; it moves sideways only (the other bogie and the car's yaw inertia hold its yaw), so it loads the
+      bogie with its uncompensated lateral force in a curve and sways on the spring sets (inertia unused)
   - name: bolster
     mass: 500 kg
     center_of_mass: [0 m, 0 m, 0.475 m]
@@ -43,6 +52,7 @@ bodies:
     inertia: *wheelset_inertia
     source: *wheelset_source
 joints:
+  - {name: car_body_sway, kind: prismatic, parent: world, child: car_body_share, location: [0 m, 0 m, 0.475 m], axis: [0, 1, 0]}
   - {name: bolster_plan, kind: planar, parent: world, child: bolster, location: [0 m, 0 m, 0.475 m]}
   - {name: side_frame_left_plan, kind: planar, parent: world, child: side_frame_left, location: [0 m, 1.018 m, 0.475 m]}
   - {name: side_frame_right_plan, kind: planar, parent: world, child: side_frame_right, location: [0 m, -1.018 m, 0.475 m]}
@@ -70,8 +80,8 @@ force_elements:
       (Garg and Dukkipati, Dynamics of Railway Vehicle Systems, 1984, ch. 5, order of magnitude); dry rail 0.3
   - {name: contact_rear, kind: wheel_rail_contact, body: wheelset_rear, center: [-0.925 m, 0 m, 0.475 m], contact_half_distance: 0.79 m, rolling_radius: 0.475 m, conicity: *conicity, creep_coefficients: *creep, wheel_load: *wheel_load, friction_coefficient: *friction, flange: *flange, source: *contact_source}
   # --- centre plate: the bolster follows the car body along x and y and turns under it against friction ------
-  - {name: centre_plate_longitudinal, kind: spring_damper, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [1, 0, 0], stiffness: &centre_pin {kind: linear, rate: 1.0e5 kN/m, source: "estimated: centre plate and king pin, stiff"}, damping: &stiff_damping {kind: linear, rate: 100 kN s/m, source: "estimated: the damping of a stiff connection (rubber pads, friction of the jaws), so that its own fast modes decay"}}
-  - {name: centre_plate_lateral, kind: spring_damper, a: {body: world, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [0, 1, 0], stiffness: *centre_pin, damping: *stiff_damping}
+  - {name: centre_plate_longitudinal, kind: spring_damper, a: {body: car_body_share, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [1, 0, 0], stiffness: &centre_pin {kind: linear, rate: 1.0e5 kN/m, source: "estimated: centre plate and king pin, stiff"}, damping: &stiff_damping {kind: linear, rate: 100 kN s/m, source: "estimated: the damping of a stiff connection (rubber pads, friction of the jaws), so that its own fast modes decay"}}
+  - {name: centre_plate_lateral, kind: spring_damper, a: {body: car_body_share, point: [0 m, 0 m, 0.475 m]}, b: {body: bolster, point: [0 m, 0 m, 0.475 m]}, direction: [0, 1, 0], stiffness: *centre_pin, damping: *stiff_damping}
   - name: centre_plate_yaw
     kind: joint_spring
     joint: bolster_plan
@@ -80,6 +90,18 @@ force_elements:
     damping: {kind: linear, rate: 50 kN m s/rad, source: "estimated: the friction torque of centre plate and side bearers, as a linear damping"}
   # --- spring sets, wedges, axle boxes, leashes, ties ----------------------------------------------------------
   - {name: spring_set_left_lateral, kind: spring, a: {body: bolster, point: [0 m, 1.018 m, 0.475 m]}, b: {body: side_frame_left, point: [0 m, 1.018 m, 0.475 m]}, direction: [0, 1, 0], stiffness: &spring_nest {kind: linear, rate: 1200 kN/m, source: "estimated: lateral (shear) stiffness of one 18-100-family spring set, about 0.4 of its vertical 2935 kN/m"}}
+  - name: horizontal_damper_left
+    kind: damper
+    a: {body: bolster, point: [0 m, 1.018 m, 0.475 m]}
+    b: {body: side_frame_left, point: [0 m, 1.018 m, 0.475 m]}
+    direction: [0, 1, 0]
+    damping: &horizontal_damper
+      kind: linear
+      rate: 60 kN s/m
+      source: >-
+        estimated: the 18-9945's horizontal friction damper of one bogie side as its equivalent viscous damper,
+        4F/(pi A omega) = 60 kN s/m for a friction force F of 4 kN at 10 mm amplitude and the car body's sway (1.3 Hz)
+  - {name: horizontal_damper_right, kind: damper, a: {body: bolster, point: [0 m, -1.018 m, 0.475 m]}, b: {body: side_frame_right, point: [0 m, -1.018 m, 0.475 m]}, direction: [0, 1, 0], damping: *horizontal_damper}
   - {name: spring_set_left_longitudinal, kind: spring_damper, a: {body: bolster, point: [0 m, 1.018 m, 0.475 m]}, b: {body: side_frame_left, point: [0 m, 1.018 m, 0.475 m]}, direction: [1, 0, 0], stiffness: &connection {kind: linear, rate: 1.0e6 kN/m, source: "estimated: stiff, as on the bench (bogie_18-9945_plan.yaml)"}, damping: *stiff_damping}
   - {name: spring_set_right_lateral, kind: spring, a: {body: bolster, point: [0 m, -1.018 m, 0.475 m]}, b: {body: side_frame_right, point: [0 m, -1.018 m, 0.475 m]}, direction: [0, 1, 0], stiffness: *spring_nest}
   - {name: spring_set_right_longitudinal, kind: spring_damper, a: {body: bolster, point: [0 m, -1.018 m, 0.475 m]}, b: {body: side_frame_right, point: [0 m, -1.018 m, 0.475 m]}, direction: [1, 0, 0], stiffness: *connection, damping: *stiff_damping}

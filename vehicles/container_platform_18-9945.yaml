@@ -288,7 +288,7 @@ variants:
       Igembayev et al. 2017 (the standard 18-100 bogie beside the 18-9945); the wedges estimated: mu 0.3, 45 deg,
       a third of the set's force on the wedge springs, so the friction is 0.1 of the spring load (the relative
       friction of 18-100 wedge dampers is commonly put at 0.08-0.13); sticking damping 3000 kN s/m, a slip
-      velocity of 1-6 mm/s from the empty to the laden car
+      velocity of 1-7 mm/s from the empty to the laden car
     elements:
       spring_set_front_left: &wedge_set
         kind: friction_wedge

@@ -53,7 +53,7 @@ class LoadedStudy:
         base = self.vehicle_path.parent
         elements = [e for vehicle in (self.vehicle, *self.variants.values()) for e in vehicle.force_elements]
         for element in elements:
-            for law_name in ("stiffness", "damping", "bushing"):
+            for law_name in ("stiffness", "damping", "bushing", "flange"):
                 law = getattr(element, law_name, None)
                 if law is not None and law.kind == "table":
                     files.append(base / law.file)

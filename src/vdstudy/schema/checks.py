@@ -12,7 +12,7 @@ from pathlib import Path
 
 from vdstudy.schema.errors import InputError
 from vdstudy.schema.joints import is_rotation, joint_coordinates
-from vdstudy.schema.vehicle_file import BASE_VARIANT, COMBINE, combined_variant, load_vehicle
+from vdstudy.schema.vehicle_file import BASE_VARIANT, COMBINE, load_vehicle, removed_by
 from vdstudy.units import UnitError, to_si
 
 
@@ -37,7 +37,7 @@ def check_variant_keeps(path: Path, loaded, variant: str, key: str, groups=()) -
     """The monitored channels and the scaled parameter `groups` keep their force elements in `variant`."""
     if variant == BASE_VARIANT:
         return
-    removed = set(combined_variant(loaded.vehicle, variant).remove)
+    removed = removed_by(loaded.vehicle, variant)
     members = {g.name: [m.element for m in g.members] for g in loaded.vehicle.parameter_groups}
     needs = [(f"channel {c!r}", [getattr(loaded.vehicle.channel(c), "element", None)]) for c in loaded.channels]
     needs += [(f"parameter group {g!r}", members.get(g, [])) for g in groups]

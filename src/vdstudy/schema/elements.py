@@ -160,8 +160,8 @@ class FrictionWedge(TwoPointElement):
     inclined face at `wedge_angle` α to the vertical presses its vertical face on the side-frame column with
     N = s P / tan α, so the friction limit is F = μ N = φ P, φ = μ s / tan α (the friction on the inclined face
     left out). The friction force is clamp(c ṡ, −F, F): a damper of `sticking_damping` c while |c ṡ| < F, Coulomb
-    friction beyond, the regularisation the integrator needs. Driven by s = A sin ωt about a load P it dissipates
-    4 F A (1 − r²/6 + …) per cycle, r = F / (c A ω) (docs/physics.md).
+    friction beyond, the regularisation the integrator needs. Driven by s = s0 + A sin ωt it dissipates
+    4 F(s0) A (1 − r² (1 + 3ε²)/6 + …) per cycle, r = F / (c A ω), ε = A / |s0| (docs/vehicle-models.md).
     """
 
     kind: Literal["friction_wedge"]

@@ -13,7 +13,14 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Discriminator, Field, model_validator
 
-from vdstudy.schema.elements import AppliedLoad, Attachment, ForceElement, JointSpring, TireContact
+from vdstudy.schema.elements import (
+    AppliedLoad,
+    Attachment,
+    ForceElement,
+    JointSpring,
+    TireContact,
+    WheelRailContact,
+)
 from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.joints import Coordinate, Joint, is_rotation, joint_coordinates
 from vdstudy.schema.quantities import (
@@ -227,7 +234,7 @@ class Vehicle(Strict):
                     raise LocatedError(
                         ("force_elements", i, end, "body"), f"{where}: body {attachment.body!r} does not exist"
                     )
-            if isinstance(e, TireContact | AppliedLoad) and e.body not in bodies:
+            if isinstance(e, TireContact | AppliedLoad | WheelRailContact) and e.body not in bodies:
                 problem = (
                     f"a {e.kind} acts on a body, not on the world"
                     if e.body == WORLD
@@ -285,15 +292,15 @@ class Vehicle(Strict):
                 if getattr(elements[m.element], m.law, None) is None:
                     raise LocatedError(key, f"parameter group {g.name!r}: element {m.element!r} has no {m.law} law")
         _unique([v.name for v in self.variants], "variants")
-        for section, what, names in (
-            ("parameter_groups", "parameter group", [g.name for g in self.parameter_groups]),
-            ("variants", "variant", [v.name for v in self.variants]),
+        for section, what, names, allowed in (
+            ("parameter_groups", "parameter group", [g.name for g in self.parameter_groups], "_ . + -"),
+            ("variants", "variant", [v.name for v in self.variants], "_ . -"),  # '+' joins variants
         ):
             for i, name in enumerate(names):  # they become case names, hence file names and Snakemake wildcards
-                if not CASE_NAME.fullmatch(name) or name == "base":
+                if not CASE_NAME.fullmatch(name) or name == "base" or (section == "variants" and "+" in name):
                     raise LocatedError(
                         (section, i, "name"),
-                        f"{what} name {name!r} must be made of letters, digits and _ . + - (not 'base')",
+                        f"{what} name {name!r} must be made of letters, digits and {allowed} (not 'base')",
                     )
         for i, v in enumerate(self.variants):
             where = f"variant {v.name!r}"

@@ -14,7 +14,7 @@ from vdstudy.kinds.critical_speed.settings import CriticalSpeed
 from vdstudy.registry import StudyKind
 from vdstudy.schema.checks import check_offsets, with_variants
 from vdstudy.schema.errors import InputError
-from vdstudy.schema.vehicle import JointCoordinateChannel, RelativeDisplacementChannel
+from vdstudy.schema.vehicle import JointCoordinateChannel, RelativeDisplacementChannel, channel_dimension
 
 
 def cases(baseline: Case, loaded) -> list[Case]:
@@ -30,10 +30,13 @@ def check(path: Path, loaded):
     check_offsets(path, loaded, settings.offsets, "critical_speed.offsets")
     if settings.channel not in loaded.channels:
         raise InputError(f"{path}: critical_speed.channel: {settings.channel!r} is not monitored (channels:)")
-    if not isinstance(loaded.vehicle.channel(settings.channel), JointCoordinateChannel | RelativeDisplacementChannel):
+    channel = loaded.vehicle.channel(settings.channel)
+    if not isinstance(channel, JointCoordinateChannel | RelativeDisplacementChannel) or (
+        channel_dimension(channel, loaded.vehicle) != "length"
+    ):
         raise InputError(
-            f"{path}: critical_speed.channel: {settings.channel!r} must be a displacement (relative_displacement or "
-            "joint_coordinate channel): its growth is judged"
+            f"{path}: critical_speed.channel: {settings.channel!r} must be a displacement (a relative_displacement "
+            "or a translational joint_coordinate channel): its growth is judged against linear_amplitude"
         )
     return loaded
 

@@ -31,6 +31,7 @@ AFFINE = 1e-6  # largest relative misfit of A(V) = A0 + A1/V at the check speed 
 CURVE = 120  # speeds of stability.csv, the least-damped mode over the search range
 MIN_PEAKS = 3  # half-cycle peaks a free run needs for its rate
 DYNAMIC_RANGE = 1e-2  # the smallest peak of a free run's fit, relative to its largest
+SINGLE_MODE = 0.05  # a free run whose frequency is further off its nearest mode's shows several modes
 # σ ≤ NEUTRAL · |λ| counts as undamped, not growing: an undamped mode (stiff connections without damping) has σ = 0
 # up to rounding, about 1e-16 |λ|; a hunting mode's σ crosses zero with a slope, so the margin moves the critical
 # speed by a fraction of order 1e-9 of it
@@ -77,24 +78,52 @@ class SpeedDependence:
         return eigenvalue.real > NEUTRAL * abs(eigenvalue)
 
 
+def _boundary(model: SpeedDependence, stable: float, unstable: float, tolerance: float) -> float:
+    """The speed [m/s] between a stable and an unstable one where the model turns, bisected to `tolerance`."""
+    while abs(unstable - stable) > tolerance:
+        middle = 0.5 * (stable + unstable)
+        if model.growing(middle):
+            unstable = middle
+        else:
+            stable = middle
+    return 0.5 * (stable + unstable)
+
+
+def unstable_bands(model: SpeedDependence, low: float, high: float, tolerance: float) -> list[tuple[float, float]]:
+    """The speed ranges [m/s] of [low, high] in which an oscillatory mode grows, each end bisected to `tolerance`
+    (NaN where a band reaches an end of the search)."""
+    speeds = np.geomspace(low, high, SCAN)
+    growing = np.array([model.growing(v) for v in speeds])
+    bands = []
+    for start in np.flatnonzero(growing & ~np.concatenate([[False], growing[:-1]])):
+        stop = start + int(np.argmin(growing[start:])) if not growing[start:].all() else None
+        begin = np.nan if start == 0 else _boundary(model, speeds[start - 1], speeds[start], tolerance)
+        end = np.nan if stop is None else _boundary(model, speeds[stop], speeds[stop - 1], tolerance)
+        bands.append((begin, end))
+    return bands
+
+
 def critical_speed(model: SpeedDependence, low: float, high: float, tolerance: float) -> tuple[float, complex, str]:
     """(critical speed [m/s], the growing eigenvalue just above it, note): the first speed of [low, high] where an
-    oscillatory mode turns unstable,
-    NaN with a note if the model is stable over the whole range or unstable from its lower end."""
-    speeds = np.geomspace(low, high, SCAN)
-    unstable = np.flatnonzero([model.growing(v) for v in speeds])
-    if not unstable.size:
+    oscillatory mode turns unstable, NaN with a note if the model is stable over the whole range or unstable from
+    its lower end; the note lists every band of speeds in which a mode grows."""
+    bands = unstable_bands(model, low, high, tolerance)
+    if not bands:
         return np.nan, complex(np.nan, np.nan), f"stable up to the upper end of the search ({high * 3.6:g} km/h)"
-    if unstable[0] == 0:
-        return np.nan, complex(np.nan, np.nan), f"unstable already at the lower end ({low * 3.6:g} km/h)"
-    stable_speed, unstable_speed = speeds[unstable[0] - 1], speeds[unstable[0]]
-    while unstable_speed - stable_speed > tolerance:
-        middle = 0.5 * (stable_speed + unstable_speed)
-        if model.growing(middle):
-            unstable_speed = middle
-        else:
-            stable_speed = middle
-    return 0.5 * (stable_speed + unstable_speed), model.least_damped(unstable_speed), ""
+    described = "; ".join(_band_words(model, band, high) for band in bands)
+    if np.isnan(bands[0][0]):
+        return np.nan, complex(np.nan, np.nan), f"unstable already at the lower end ({low * 3.6:g} km/h): {described}"
+    speed = bands[0][0]
+    return speed, model.least_damped(speed + tolerance), f"unstable {described}" if len(bands) > 1 else ""
+
+
+def _band_words(model: SpeedDependence, band: tuple[float, float], high: float) -> str:
+    """'28.0-71.3 km/h (0.63 Hz at its start)' for a band of speeds [m/s]."""
+    begin, end = band
+    start = begin if np.isfinite(begin) else None
+    frequency = f" ({model.least_damped(start * 1.001).imag / (2 * np.pi):.2g} Hz at its start)" if start else ""
+    ends = [f"{v * 3.6:.1f}" if np.isfinite(v) else "" for v in (begin, end)]
+    return f"{ends[0]}-{ends[1] or f'{high * 3.6:g}+'} km/h{frequency}"
 
 
 def half_cycle_amplitudes(time: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -151,10 +180,15 @@ def critical_speed_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _run_note(complete: bool, case: str, peaks: int) -> str:
+def _run_note(complete: bool, case: str, peaks: int, frequency: float, eigenvalue: complex) -> str:
     if not complete:
         return f"case {case} did not complete"
-    return "" if peaks >= MIN_PEAKS else f"{peaks} peaks in the linear range, {MIN_PEAKS} needed"
+    if peaks < MIN_PEAKS:
+        return f"{peaks} half-cycles in the linear range, {MIN_PEAKS} needed"
+    off = abs(frequency - eigenvalue.imag / (2 * np.pi)) / (eigenvalue.imag / (2 * np.pi))
+    if off > SINGLE_MODE:
+        return f"its frequency is {off:.0%} off the nearest mode's: several modes of like damping, no single-mode rate"
+    return ""
 
 
 def free_runs_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
@@ -186,7 +220,7 @@ def free_runs_csv(plan: StudyPlan, results: Path) -> pd.DataFrame:
                     "frequency_eigenvalues_Hz": eigenvalue.imag / (2 * np.pi),
                     "frequency_free_run_Hz": frequency,
                     "peaks": peaks,
-                    "note": _run_note(histories.is_file(), case, peaks),
+                    "note": _run_note(histories.is_file(), case, peaks, frequency, eigenvalue),
                 }
             )
     return pd.DataFrame(rows)

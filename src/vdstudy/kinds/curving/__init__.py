@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from vdstudy.cases import Case, variant_speed_cases
-from vdstudy.kinds.curving.settings import Curving
+from vdstudy.kinds.curving.settings import SteadyCurving
 from vdstudy.registry import StudyKind
 from vdstudy.schema.checks import with_variants
 from vdstudy.schema.elements import WheelRailContact
@@ -38,7 +38,7 @@ def check(path: Path, loaded):
 KIND = StudyKind(
     name="curving",
     description="steady curving of a rail vehicle: wheelset positions, angles of attack, wheel forces, Y/Q, wear",
-    settings=Curving,
+    settings=SteadyCurving,
     check=check,
     cases=cases,
     analyses={"curving.csv": "vdstudy.kinds.curving.analysis:curving_csv"},

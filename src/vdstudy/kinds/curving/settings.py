@@ -11,7 +11,7 @@ from vdstudy.schema.errors import LocatedError
 from vdstudy.schema.quantities import Angle, Speed, Strict
 
 
-class Curving(Strict):
+class SteadyCurving(Strict):
     """Steady curving through the study's `curve` excitation: every variant at every speed, the curving equilibrium
     of every wheel-rail contact (its position and angle of attack relative to the track, its wheels' lateral forces
     and derailment quotients, its work of friction), and a run in the curve from there."""
