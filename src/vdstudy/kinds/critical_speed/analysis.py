@@ -57,19 +57,22 @@ class SpeedDependence:
     def matrix(self, speed: float) -> np.ndarray:
         return self._a0 + self._a1 / speed
 
+    def oscillatory(self, speed: float) -> np.ndarray:
+        """The eigenvalues [1/s] at `speed` [m/s] with an imaginary part above OSCILLATORY (one of each pair)."""
+        eigenvalues = np.linalg.eigvals(self.matrix(speed))
+        return eigenvalues[eigenvalues.imag > OSCILLATORY]
+
     def least_damped(self, speed: float) -> complex:
         """The oscillatory eigenvalue [1/s] with the largest real part beyond neutral (σ − NEUTRAL |λ|) at
         `speed` [m/s] (NaN: none)."""
-        eigenvalues = np.linalg.eigvals(self.matrix(speed))
-        oscillatory = eigenvalues[eigenvalues.imag > OSCILLATORY]
+        oscillatory = self.oscillatory(speed)
         if not oscillatory.size:
             return complex(np.nan, np.nan)
         return complex(oscillatory[np.argmax(oscillatory.real - NEUTRAL * np.abs(oscillatory))])
 
     def nearest(self, speed: float, estimate: complex) -> complex:
         """The oscillatory eigenvalue [1/s] at `speed` [m/s] nearest `estimate` (a free run's σ + iω)."""
-        eigenvalues = np.linalg.eigvals(self.matrix(speed))
-        oscillatory = eigenvalues[eigenvalues.imag > OSCILLATORY]
+        oscillatory = self.oscillatory(speed)
         return complex(oscillatory[np.argmin(np.abs(oscillatory - estimate))])
 
     def growing(self, speed: float) -> bool:
